@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: run test bench lint clean
+.PHONY: run test coverage bench lint clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -20,10 +20,20 @@ run: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest
 
+# The suite with the JIT off (numba's functions run as Python, so coverage.py sees them),
+# then the report; the data file goes to build/ (docs/coverage.md).
+COVERAGE := COVERAGE_FILE=build/.coverage $(BIN)/python -m coverage
+coverage: $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[test,coverage]'
+	mkdir -p build
+	NUMBA_DISABLE_JIT=1 $(COVERAGE) run --source=rocketperf -m pytest; \
+	status=$$?; $(COVERAGE) report --show-missing; exit $$status
+
 lint: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[test,lint]'
 	$(BIN)/ruff check src tests benchmarks
 	$(BIN)/mypy src/rocketperf
+	$(BIN)/lint-imports
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py

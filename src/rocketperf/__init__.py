@@ -6,6 +6,8 @@ choice of Runge-Kutta methods, up to and including orbit.
 >>> from rocketperf import simulate                    # doctest: +SKIP
 >>> from rocketperf.io.config import load_vehicle      # doctest: +SKIP
 """
+from importlib.metadata import version as _version
+
 from rocketperf.errors import InputError
 from rocketperf.models.aero import ConstantCD, DragProfile
 from rocketperf.models.propulsion import ConstantThrust, ThrustCurve, ThrustToWeight
@@ -15,10 +17,27 @@ from rocketperf.result import Event, Flight, Orbit
 from rocketperf.settings import Settings
 from rocketperf.simulation import FlightError, simulate
 
-__version__ = "0.1.0"
+#: The installed distribution's version: pyproject.toml is the one place it is written.
+__version__ = _version("rocketperf")
 
 __all__ = [
-    "ConstantCD", "ConstantThrust", "DragProfile", "Event", "Flight", "FlightError", "InputError",
-    "InFlight", "Launch", "Orbit", "Planet", "Settings", "Site", "Stage", "ThrustCurve", "ThrustToWeight",
-    "Vehicle", "simulate", "__version__",
+    "ConstantCD",
+    "ConstantThrust",
+    "DragProfile",
+    "Event",
+    "Flight",
+    "FlightError",
+    "InFlight",
+    "InputError",
+    "Launch",
+    "Orbit",
+    "Planet",
+    "Settings",
+    "Site",
+    "Stage",
+    "ThrustCurve",
+    "ThrustToWeight",
+    "Vehicle",
+    "__version__",
+    "simulate",
 ]

@@ -9,12 +9,6 @@ EARTH_RADIUS_THESIS = 6_378_100.0
 #: Specific gas constant of dry air [J/(kg K)] (issue 2; US 1976: R*/M0 = 287.053).
 R_AIR = 287.05
 
-#: Ratio of specific heats of air [-].
-GAMMA_AIR = 1.4
-
-#: Earth's sidereal rotation rate [rad/s] (IERS Conventions 2010, omega = 7.292115e-5).
-EARTH_ROTATION_RATE = 7.292115e-5
-
 #: Thesis SATP launch site (Chang 2020, Table 4): altitude [m], temperature [K], density [kg/m^3].
 SATP_ALTITUDE = 0.0
 SATP_TEMPERATURE = 298.15

@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from rocketperf._jit import jit_inline
+from rocketperf._jit import Args, Array, jit_inline
 from rocketperf.models.aero import table_cd
 from rocketperf.models.atmosphere import air, speed_of_sound
 from rocketperf.models.gravity import gravity
@@ -56,12 +56,12 @@ def thrust(t: float, md: np.ndarray, S: np.ndarray, CT: np.ndarray, CF: np.ndarr
         return 0.0
     k = int(md[M_STAGE])
     if S[k, S_CVN] == 0:
-        return S[k, S_THRUST]
+        return float(S[k, S_THRUST])
     return segment_thrust(t - md[M_TIGN], CT, CF, int(md[M_SEG]))
 
 
 @jit_inline
-def forces(t, y, args):
+def forces(t: float, y: Array, args: Args) -> tuple[float, float, float, float, float, float]:
     """(thrust [N], drag [N], mach, dynamic pressure [Pa], density [kg/m^3], g [m/s^2])."""
     md, P, S, CT, CF, DM, DOFF, DON, LAY = args
     phase, k, burning = int(md[M_PHASE]), int(md[M_STAGE]), md[M_BURNING] > 0.5
@@ -88,11 +88,11 @@ def forces(t, y, args):
 
 
 @jit_inline
-def rates(t, y, dy, args):
+def rates(t: float, y: Array, dy: Array, args: Args) -> None:
     """Write dy/dt at (t, y) into ``dy``; nothing else is changed."""
     md, P, S = args[0], args[1], args[2]
     phase, k = int(md[M_PHASE]), int(md[M_STAGE])
-    T, D, mach, q, rho, g = forces(t, y, args)
+    T, D, _, _, _, g = forces(t, y, args)
     dy[0] = -T / (S[k, S_ISP] * P[P_G0])  # Eq. 3.7 with Isp's standard g0
     if phase == PAD:
         dy[1] = 0.0

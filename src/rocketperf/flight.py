@@ -14,23 +14,56 @@ import math
 
 import numpy as np
 
-from rocketperf._jit import jit
-from rocketperf.dynamics import (FREE, M_BURNING, M_PHASE, M_SEG, M_SIZE, M_STAGE, M_TIGN, P_ELEV, P_G0,
-                                 P_GAM0, P_GRAV, P_H0, P_KICK, P_MINPERI, P_MU, P_RADIUS, P_RAIL_H,
-                                 P_SITE_ALT, P_START, P_TMAX, P_TURN, P_UNTIL, P_V0, P_VROT_CROSS,
-                                 P_VROT_IN, P_X0, PAD, RAIL, S_CV0, S_CVN, S_DELAY, S_M0, S_TBURN,
-                                 forces, rates, thrust)
+from rocketperf._jit import Args, Array, jit
+from rocketperf.dynamics import (
+    FREE,
+    M_BURNING,
+    M_PHASE,
+    M_SEG,
+    M_SIZE,
+    M_STAGE,
+    M_TIGN,
+    P_ELEV,
+    P_G0,
+    P_GAM0,
+    P_GRAV,
+    P_H0,
+    P_KICK,
+    P_MINPERI,
+    P_MU,
+    P_RADIUS,
+    P_RAIL_H,
+    P_SITE_ALT,
+    P_START,
+    P_TMAX,
+    P_TURN,
+    P_UNTIL,
+    P_V0,
+    P_VROT_CROSS,
+    P_VROT_IN,
+    P_X0,
+    PAD,
+    RAIL,
+    S_CV0,
+    S_CVN,
+    S_DELAY,
+    S_M0,
+    S_TBURN,
+    forces,
+    rates,
+    thrust,
+)
 from rocketperf.integrate.stepper import error_norm, rk_step, step_factor
 from rocketperf.models.gravity import gravity
 from rocketperf.models.orbit import ECC, R_PERIGEE, elements
+from rocketperf.settings import Until
 
 # Event kinds (row column 0 of the event table); names in EVENT_NAMES.
 LIFTOFF, RAIL_EXIT, TURN, BURNOUT, SEPARATION, IGNITION, APOGEE, IMPACT, MAX_TIME, ORBIT = range(10)
 EVENT_NAMES = ("liftoff", "rail_exit", "turn", "burnout", "separation", "ignition", "apogee",
                "impact", "max_time", "orbit")
-# --until codes.
-UNTIL_IMPACT, UNTIL_APOGEE, UNTIL_BURNOUT, UNTIL_ORBIT = 0, 1, 2, 3
-UNTIL = {"impact": UNTIL_IMPACT, "apogee": UNTIL_APOGEE, "burnout": UNTIL_BURNOUT, "orbit": UNTIL_ORBIT}
+# --until codes (rocketperf.settings.Until).
+UNTIL_APOGEE, UNTIL_BURNOUT, UNTIL_ORBIT = int(Until.APOGEE), int(Until.BURNOUT), int(Until.ORBIT)
 # Status codes.
 OK, NO_LIFTOFF, STEP_LIMIT, STEP_UNDERFLOW = 0, 1, 2, 3
 # Columns of the auxiliary record.
@@ -42,24 +75,25 @@ _NONE, _BREAK, _BURNOUT, _IGNITE, _TMAX = 0, 1, 2, 3, 4
 
 
 @jit
-def _event_value(ev, t, y, args):
+def _event_value(ev: int, t: float, y: Array, args: Args) -> float:
     """Event function, signed so the event happens where it goes from <= 0 to > 0."""
     md, P, S, CT, CF = args[0], args[1], args[2], args[3], args[4]
     if ev == LIFTOFF:
         T = thrust(t, md, S, CT, CF)
         g = gravity(P[P_SITE_ALT], int(P[P_GRAV]), P[P_RADIUS], P[P_G0])
-        return T - y[0] * g * math.sin(P[P_ELEV])
+        return float(T - y[0] * g * math.sin(P[P_ELEV]))
     if ev == RAIL_EXIT:
-        return y[3] - P[P_RAIL_H]
+        return float(y[3] - P[P_RAIL_H])
     if ev == TURN:
-        return y[3] - P[P_TURN]
+        return float(y[3] - P[P_TURN])
     if ev == APOGEE:
-        return -y[1] * math.sin(y[2])
-    return -y[3]  # IMPACT
+        return float(-y[1] * math.sin(y[2]))
+    return float(-y[3])  # IMPACT
 
 
 @jit
-def _active(ev, phase, rail_done, turn_done, apogee_done, in_orbit):
+def _active(ev: int, phase: int, rail_done: bool, turn_done: bool, apogee_done: bool,
+            in_orbit: bool) -> bool:
     if phase == PAD:
         return ev == LIFTOFF
     if ev == RAIL_EXIT:
@@ -72,7 +106,8 @@ def _active(ev, phase, rail_done, turn_done, apogee_done, in_orbit):
 
 
 @jit
-def _locate(ev, g_lo, g_hi, h, t, y, args, A, b, c, K, K0, tmp, y_out):
+def _locate(ev: int, g_lo: float, g_hi: float, h: float, t: float, y: Array, args: Args, A: Array, b: Array,
+            c: Array, K: Array, K0: Array, tmp: Array, y_out: Array) -> float:
     """Step size in (0, h] just past the root of event ``ev`` (Illinois method)."""
     lo, hi = 0.0, h
     side = 0
@@ -104,7 +139,7 @@ F_SIZE = 10
 
 
 @jit
-def _record_event(E, fs, kind, stage, t, y):
+def _record_event(E: Array, fs: Array, kind: int, stage: int, t: float, y: Array) -> None:
     n = int(fs[F_NEV])
     if n < E.shape[0]:
         E[n, 0] = kind
@@ -115,7 +150,7 @@ def _record_event(E, fs, kind, stage, t, y):
 
 
 @jit
-def _begin_turn(t, y, fs, E, md, P):
+def _begin_turn(t: float, y: Array, fs: Array, E: Array, md: Array, P: Array) -> None:
     fs[F_TURN] = 1.0
     md[M_PHASE] = FREE
     y[2] -= P[P_KICK]
@@ -123,7 +158,7 @@ def _begin_turn(t, y, fs, E, md, P):
 
 
 @jit
-def _zero_length_phases(t, y, fs, E, args):
+def _zero_length_phases(t: float, y: Array, fs: Array, E: Array, args: Args) -> None:
     """Liftoff, rail exit and turn that are due at once (e.g. no rail, turn altitude 0)."""
     md, P = args[0], args[1]
     if md[M_PHASE] == PAD and _event_value(LIFTOFF, t, y, args) > 0.0:
@@ -137,7 +172,7 @@ def _zero_length_phases(t, y, fs, E, args):
 
 
 @jit
-def _on_state_event(ev, t, y, fs, E, md, P):
+def _on_state_event(ev: int, t: float, y: Array, fs: Array, E: Array, md: Array, P: Array) -> None:
     """Apply state event ``ev`` found at (t, y)."""
     if ev == LIFTOFF:
         md[M_PHASE] = RAIL
@@ -162,7 +197,7 @@ def _on_state_event(ev, t, y, fs, E, md, P):
 
 
 @jit
-def _ignite(t, y, fs, E, md, S):
+def _ignite(t: float, y: Array, fs: Array, E: Array, md: Array, S: Array) -> None:
     k = int(md[M_STAGE])
     md[M_BURNING], md[M_TIGN], md[M_SEG] = 1.0, t, S[k, S_CV0]
     fs[F_TBO] = t + S[k, S_TBURN]
@@ -173,7 +208,7 @@ def _ignite(t, y, fs, E, md, S):
 
 
 @jit
-def _final_cutoff(t, y, fs, E, k, P):
+def _final_cutoff(t: float, y: Array, fs: Array, E: Array, k: int, P: Array) -> None:
     """Orbit check at the last stage's burnout; stop for --until burnout/orbit."""
     r = P[P_RADIUS] + P[P_SITE_ALT] + y[3]
     el = elements(r, y[1], y[2], P[P_MU], P[P_VROT_IN] * r, P[P_VROT_CROSS] * r)
@@ -188,7 +223,8 @@ def _final_cutoff(t, y, fs, E, k, P):
 
 
 @jit
-def _on_scheduled(kind, t, y, fs, E, md, P, S):
+def _on_scheduled(kind: int, t: float, y: Array, fs: Array, E: Array, md: Array, P: Array,
+                  S: Array) -> bool:
     """Apply the known discontinuity ``kind`` due at t; True when the mode changed."""
     k = int(md[M_STAGE])
     if kind == _BREAK:
@@ -219,7 +255,7 @@ def _on_scheduled(kind, t, y, fs, E, md, P, S):
 
 
 @jit
-def _next_scheduled(md, fs, S, CT, t_max):
+def _next_scheduled(md: Array, fs: Array, S: Array, CT: Array, t_max: float) -> tuple[float, int]:
     """(time, kind) of the next known discontinuity."""
     best, kind = t_max, _TMAX
     bp, t_bo, t_ign_next = int(fs[F_BP]), fs[F_TBO], fs[F_TIGN_NEXT]
@@ -238,8 +274,8 @@ def _next_scheduled(md, fs, S, CT, t_max):
 
 
 @jit
-def _aux(t, y, f, args, out):
-    T, D, mach, q, rho, g = forces(t, y, args)
+def _aux(t: float, y: Array, f: Array, args: Args, out: Array) -> None:
+    T, D, mach, q, rho, _ = forces(t, y, args)
     out[0] = mach
     out[1] = q
     out[2] = T
@@ -249,7 +285,8 @@ def _aux(t, y, f, args, out):
 
 
 @jit
-def _track(t, y, f, args, aux, stats, record, RT, RY, RX, RK, nrec):
+def _track(t: float, y: Array, f: Array, args: Args, aux: Array, stats: Array, record: bool, RT: Array,
+           RY: Array, RX: Array, RK: Array, nrec: int) -> tuple[Array, Array, Array, Array, int]:
     """Update the maxima with the point (t, y) and append it to the record."""
     _aux(t, y, f, args, aux)
     if y[1] > stats[1]:
@@ -274,16 +311,17 @@ def _track(t, y, f, args, aux, stats, record, RT, RY, RX, RK, nrec):
 
 
 @jit
-def _grow(a, n):
+def _grow(a: Array, n: int) -> Array:
     if n < a.shape[0]:
         return a
-    b = np.empty((2 * a.shape[0],) + a.shape[1:])
+    b = np.empty((2 * a.shape[0], *a.shape[1:]))
     b[: a.shape[0]] = a
     return b
 
 
 @jit
-def _first_event(t, y, hs, y_new, fs, args, A, b, c, K, K0, tmp, y_ev):
+def _first_event(t: float, y: Array, hs: float, y_new: Array, fs: Array, args: Args, A: Array, b: Array,
+                 c: Array, K: Array, K0: Array, tmp: Array, y_ev: Array) -> tuple[int, float]:
     """(event, step to it) of the earliest state event inside the step, or (-1, inf)."""
     phase = int(args[0][M_PHASE])
     first_ev, first_tau = -1, math.inf
@@ -300,8 +338,10 @@ def _first_event(t, y, hs, y_new, fs, args, A, b, c, K, K0, tmp, y_ev):
 
 
 @jit
-def _accepted_step(t, y, h, t_s, args, A, b, c, e, e3, adaptive, error_order, rtol, atol, K, K0,
-                   tmp, y_new, counts):
+def _accepted_step(t: float, y: Array, h: float, t_s: float, args: Args, A: Array, b: Array, c: Array,
+                   e: Array, e3: Array, adaptive: bool, error_order: int, rtol: float, atol: float,
+                   K: Array, K0: Array, tmp: Array, y_new: Array,
+                   counts: Array) -> tuple[float, bool, float, bool]:
     """Take one step towards ``t_s`` (adaptive: retried until its error is small).
 
     Returns ``(hs, hit, h_next, ok)``: the step taken, whether it reached ``t_s``,
@@ -329,8 +369,10 @@ def _accepted_step(t, y, h, t_s, args, A, b, c, e, e3, adaptive, error_order, rt
 
 
 @jit
-def fly(A, b, c, e, e3, adaptive, error_order, h0, h_max, rtol, atol, orbit_rtol, orbit_atol,
-        max_steps, record, P, S, CT, CF, DM, DOFF, DON, LAY):
+def fly(A: Array, b: Array, c: Array, e: Array, e3: Array, adaptive: bool, error_order: int, h0: float,
+        h_max: float, rtol: float, atol: float, orbit_rtol: float, orbit_atol: float, max_steps: int,
+        record: bool, P: Array, S: Array, CT: Array, CF: Array, DM: Array, DOFF: Array, DON: Array,
+        LAY: Array) -> tuple[Array, Array, Array, Array, Array, Array, Array, int]:
     """Fly one trajectory.
 
     Returns ``(T, Y, X, K, E, stats, counts, status)``: record times, states,

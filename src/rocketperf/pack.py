@@ -3,19 +3,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Optional
 
 import numpy as np
 
 from rocketperf import dynamics as d
-from rocketperf.flight import UNTIL
-from rocketperf.models.aero import ConstantCD, DragProfile, uniform_step
+from rocketperf.models.aero import uniform_step
 from rocketperf.models.atmosphere import ATMOSPHERES, thesis_layers
 from rocketperf.models.gravity import GRAVITY_MODELS
-from rocketperf.models.propulsion import ConstantThrust, ThrustCurve, ThrustToWeight, curve_burn_time
 from rocketperf.models.site import InFlight, Launch, Planet, Site
-from rocketperf.models.vehicle import Stage, Vehicle
-from rocketperf.settings import Settings
+from rocketperf.models.vehicle import Stage, Vehicle, stage_drag, stage_thrust
+from rocketperf.settings import Settings, Until
 
 
 @dataclass(frozen=True)
@@ -39,44 +36,31 @@ def _label(i: int, stage: Stage) -> str:
 
 def _propulsion(i: int, st: Stage, m_ign: float, g0: float, row: np.ndarray,
                 curves: list[tuple[np.ndarray, np.ndarray]], warn: list[str]) -> None:
-    p = st.propulsion
-    scale, stretch = st.thrust_scale, st.burn_time_scale
-    if isinstance(p, ThrustCurve):
-        times = p.times * stretch
-        forces = p.thrusts * (scale / stretch)
+    th = stage_thrust(st, m_ign, g0)
+    row[d.S_TBURN] = th.burn_time
+    if th.times is not None and th.forces is not None:  # a thrust curve
         row[d.S_CV0] = sum(len(c[0]) for c in curves)
-        row[d.S_CVN] = len(times)
-        curves.append((times, forces))
-        row[d.S_TBURN] = curve_burn_time(times, forces, st.propellant_mass, st.isp, g0)
-        burnt = p.total_impulse * scale / (st.isp * g0)
+        row[d.S_CVN] = len(th.times)
+        curves.append((th.times, th.forces))
+        burnt = th.curve_propellant
         if abs(burnt - st.propellant_mass) > 0.01 * st.propellant_mass:
             ends = "the propellant runs out first" if burnt > st.propellant_mass else "the curve ends first"
             warn.append(f"{_label(i, st)}: the thrust curve burns {burnt:.4g} kg at Isp {st.isp:g} s "
                         f"but propellant_mass is {st.propellant_mass:.4g} kg; {ends} "
                         f"(burnout at {row[d.S_TBURN]:.4g} s)")
         return
-    if isinstance(p, ConstantThrust):
-        force = p.thrust
-    elif isinstance(p, ThrustToWeight):
-        force = p.ratio * m_ign * g0  # thesis Eq. 3.6, mass at ignition
-    else:
-        raise TypeError(f"unknown propulsion {p!r}")
-    row[d.S_THRUST] = force * scale / stretch
-    row[d.S_TBURN] = st.propellant_mass * st.isp * g0 / row[d.S_THRUST]
+    row[d.S_THRUST] = th.thrust
 
 
 def _aero(st: Stage, row: np.ndarray, tables: list[tuple[np.ndarray, np.ndarray, np.ndarray]]) -> None:
-    a = st.aero
-    if isinstance(a, DragProfile):
-        row[d.S_DR0] = sum(len(t[0]) for t in tables)
-        row[d.S_DRN] = len(a.mach)
-        row[d.S_DRSTEP] = uniform_step(a.mach)
-        on = a.cd if a.cd_power_on is None else a.cd_power_on  # set by DragProfile itself
-        tables.append((a.mach, a.cd * st.cd_scale, on * st.cd_scale))
-    elif isinstance(a, ConstantCD):
-        row[d.S_CD] = a.cd * st.cd_scale
-    else:
-        raise TypeError(f"unknown aerodynamics {a!r}")
+    dr = stage_drag(st)
+    if dr.mach is None:  # a constant CD
+        row[d.S_CD] = dr.cd_off
+        return
+    row[d.S_DR0] = sum(len(t[0]) for t in tables)
+    row[d.S_DRN] = len(dr.mach)
+    row[d.S_DRSTEP] = uniform_step(dr.mach)
+    tables.append((dr.mach, np.asarray(dr.cd_off), np.asarray(dr.cd_on)))
 
 
 def _cat(parts: list[np.ndarray]) -> np.ndarray:
@@ -84,7 +68,7 @@ def _cat(parts: list[np.ndarray]) -> np.ndarray:
 
 
 def pack(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings: Settings,
-         start: Optional[InFlight] = None) -> Packed:
+         start: InFlight | None = None) -> Packed:
     """Build the core's arrays for one run."""
     warn: list[str] = []
     g0 = planet.g0
@@ -92,7 +76,7 @@ def pack(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings:
     S = np.zeros((len(vehicle.stages), d.S_SIZE))
     curves: list[tuple[np.ndarray, np.ndarray]] = []
     tables: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
-    for i, (st, m_ign) in enumerate(zip(vehicle.stages, masses)):
+    for i, (st, m_ign) in enumerate(zip(vehicle.stages, masses, strict=True)):
         row = S[i]
         row[d.S_ISP], row[d.S_AREA], row[d.S_M0] = st.isp, st.area, m_ign
         row[d.S_DELAY] = st.ignition_delay
@@ -106,7 +90,7 @@ def pack(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings:
     P[d.P_TURN], P[d.P_KICK] = launch.turn_altitude, math.radians(launch.pitchover)
     P[d.P_ATM] = ATMOSPHERES[site.atmosphere]
     P[d.P_RHO0], P[d.P_HSCALE], P[d.P_TCONST] = site.sea_level_density, site.scale_height, site.temperature
-    P[d.P_TMAX], P[d.P_UNTIL], P[d.P_MINPERI] = settings.max_time, UNTIL[settings.until], settings.min_perigee
+    P[d.P_TMAX], P[d.P_UNTIL], P[d.P_MINPERI] = settings.max_time, Until[settings.until.upper()], settings.min_perigee
     P[d.P_MU] = planet.mu
     lat, az = math.radians(site.latitude), math.radians(launch.azimuth)
     P[d.P_VROT_IN] = planet.rotation_rate * math.cos(lat) * math.sin(az)

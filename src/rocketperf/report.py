@@ -1,4 +1,5 @@
-"""Text forms of a flight: the readable summary of ``fly`` and its CSV time series.
+"""Text forms of results: the readable summary of ``fly`` and its CSV time series, the tables
+of the studies (hand calculation, convergence, comparison, pitchover, Monte Carlo).
 
 Formatting only: nothing here computes physics or prints (the CLI prints).
 """
@@ -6,6 +7,7 @@ from __future__ import annotations
 
 import io
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -13,7 +15,15 @@ from rocketperf.io.config import RunConfig
 from rocketperf.io.units import UNITS
 from rocketperf.result import Flight
 
-__all__ = ["CSV_COLUMNS", "DISPLAY", "flight_csv", "human_report"]
+if TYPE_CHECKING:  # the studies (scipy) are imported by the commands that run them
+    from rocketperf.studies.compare import Comparison
+    from rocketperf.studies.converge import Convergence
+    from rocketperf.studies.handcalc import HandCalc
+    from rocketperf.studies.kick import KickResult
+    from rocketperf.studies.montecarlo import MonteCarlo
+
+__all__ = ["CSV_COLUMNS", "DISPLAY", "compare_table", "converge_table", "flight_csv", "handcalc_table",
+           "human_report", "kick_report", "montecarlo_csv", "montecarlo_table"]
 
 #: CSV columns of ``fly --csv``: the fixed ones of issue 3, then the orbit ones of issue 5.
 CSV_COLUMNS = ("time_s", "mass_kg", "speed_m_s", "altitude_m", "flight_path_angle_deg",
@@ -29,10 +39,10 @@ def _unit(kind: str, name: str) -> tuple[str, float]:
 DISPLAY: dict[str, dict[str, tuple[str, float]]] = {
     "si": {"length": _unit("length", "m"), "speed": _unit("speed", "m/s"),
            "mass": _unit("mass", "kg"), "pressure": _unit("pressure", "kPa"),
-           "acceleration": ("m/s^2", 1.0)},
+           "acceleration": ("m/s^2", UNITS["length"]["m"].factor)},
     "imperial": {"length": _unit("length", "ft"), "speed": _unit("speed", "ft/s"),
                  "mass": _unit("mass", "lb"), "pressure": _unit("pressure", "psi"),
-                 "acceleration": ("ft/s^2", UNITS["length"]["ft"].factor)},
+                 "acceleration": ("ft/s^2", UNITS["length"]["ft"].factor)},  # per s^2
 }
 
 
@@ -116,3 +126,145 @@ def flight_csv(flight: Flight) -> str:
     np.savetxt(buf, np.column_stack(columns), fmt=fmt, delimiter=",",
                header=",".join(CSV_COLUMNS), comments="")
     return buf.getvalue()
+
+
+# --------------------------------------------------------------------------- studies
+
+def _pct(a: float | None, b: float | None) -> str:
+    if a is None or b is None or b == 0 or not math.isfinite(a):
+        return "-"
+    return f"{100.0 * (a - b) / b:+.2f} %"
+
+
+def _num(x: float | None, fmt: str = ".6g", width: int = 0) -> str:
+    text = "-" if x is None or not math.isfinite(x) else format(x, fmt)
+    return text.rjust(width)
+
+
+def handcalc_table(hc: HandCalc, name: str) -> str:
+    """Thesis Table 2: hand calculation beside drag-free and simulation, % difference."""
+    speeds = ", ".join(f"{v:.4g}" for v in dict.fromkeys(hc.speed))  # one per stage, or one
+    rhos = ", ".join(f"{r:.4g}" for r in dict.fromkeys(hc.density))
+    lines = [f"Hand calculation: {name}  (drag from v = {speeds} m/s, rho = {rhos} kg/m^3; "
+             f"g = {hc.gravity:.6g} m/s^2)", "",
+             f"{'':34}{'hand calc':>12}{'drag-free':>12}{'simulation':>12}{'difference':>12}"]
+
+    def row(label: str, unit: str, hand: float | None, free: float | None, sim: float | None) -> None:
+        lines.append(f"{label:26}{unit:>8}{_num(hand, '.6g', 12)}{_num(free, '.6g', 12)}"
+                     f"{_num(sim, '.6g', 12)}{_pct(hand, sim):>12}")
+
+    free = {s.stage: s for s in hc.drag_free.stages}
+    sim = {s.stage: s for s in hc.simulated.stages}
+    for s in hc.stages:
+        f, m = free.get(s.stage), sim.get(s.stage)
+        for key, label, unit in (("burnout_time", "burnout time", "[s]"),
+                                 ("burnout_speed", "burnout speed", "[m/s]"),
+                                 ("burnout_altitude", "burnout altitude", "[m]")):
+            row(f"stage {s.stage} {label}", unit, getattr(s, key),
+                None if f is None else getattr(f, key), None if m is None else getattr(m, key))
+    row("time to apogee", "[s]", hc.apogee_time, hc.drag_free.apogee_time, hc.simulated.apogee_time)
+    row("apogee", "[m]", hc.apogee, hc.drag_free.apogee, hc.simulated.apogee)
+    lines += ["", "difference = (hand calc - simulation) / simulation"]
+    lines += [f"note: {n}" for n in hc.notes]
+    return "\n".join(lines)
+
+
+def converge_table(conv: Convergence, name: str) -> str:
+    """Thesis Sec. 5.2: the apogee at each step, its differences and the observed order."""
+    lines = [f"Convergence: {name}, {conv.method} (nominal order {conv.order}), observed order "
+             f"{_num(conv.observed_order, '.2f')}", "",
+             f"{'step [s]':>12}{'apogee [m]':>16}{'t apogee [s]':>14}{'final t [s]':>13}"
+             f"{'final v [m/s]':>15}{'final x [m]':>14}{'difference [m]':>16}{'order':>8}"]
+    for r in conv.rows:
+        lines.append(f"{r.step:>12.6g}{_num(r.apogee, '.10g', 16)}{_num(r.apogee_time, '.8g', 14)}"
+                     f"{r.final['time']:>13.7g}{r.final['speed']:>15.7g}{r.final['downrange']:>14.7g}"
+                     f"{_num(r.difference, '.3e', 16)}{_num(r.observed_order, '.2f', 8)}")
+    if conv.methods and conv.reference:
+        ref = conv.reference
+        lines += ["", f"Error of the apogee [m] against {ref['method']} at h = {ref['step']:g} s "
+                      f"({_num(ref['apogee'], '.10g')} m)",
+                  f"{'step [s]':>12}" + "".join(f"{m.method:>11}" for m in conv.methods)]
+        for i, h in enumerate(conv.steps):
+            lines.append(f"{h:>12.6g}" + "".join(f"{_num(m.errors[i], '.2e', 11)}" for m in conv.methods))
+        lines.append(f"{'order':>12}" + "".join(f"{m.order:>11d}" for m in conv.methods))
+        lines.append(f"{'observed':>12}" + "".join(f"{_num(m.observed_order, '.2f', 11)}"
+                                                   for m in conv.methods))
+        lines.append(f"{'rhs evals':>12}" + "".join(f"{sum(m.rhs_evaluations):>11d}" for m in conv.methods))
+        lines.append(f"{'wall [s]':>12}" + "".join(f"{sum(m.wall_time):>11.3f}" for m in conv.methods))
+        lines.append("(rhs evals and wall time: totals over all steps)")
+    if conv.notes:
+        lines += ["", *[f"note: {n}" for n in conv.notes]]
+    return "\n".join(lines)
+
+
+def compare_table(cmp: Comparison, name: str, log_name: str) -> str:
+    """Thesis Sec. 5.3: measured against predicted apogee and the altitude errors."""
+    lift = cmp.liftoff
+    lines = [f"Comparison with flight data: {name} against {log_name}", "",
+             f"{'':24}{'measured':>12}{'predicted':>12}{'error':>12}{'':>12}",
+             f"{'apogee':16}{'[m]':>8}{cmp.measured_apogee:>12.6g}{cmp.predicted_apogee:>12.6g}"
+             f"{cmp.apogee_error_m:>+12.4g}{cmp.apogee_error_percent:>+10.3f} %",
+             f"{'time to apogee':16}{'[s]':>8}{cmp.measured_time_to_apogee:>12.6g}"
+             f"{cmp.predicted_time_to_apogee:>12.6g}{cmp.time_to_apogee_error_s:>+12.4g}", "",
+             f"altitude error, liftoff to apogee ({cmp.samples} samples): RMS {cmp.rms_error_m:.4g} m, "
+             f"max {cmp.max_error_m:+.4g} m",
+             f"log liftoff at {lift.time:.4f} s (pad level {lift.pad_level:.3g} m, noise {lift.noise:.3g} m, "
+             f"threshold {lift.threshold:.3g} m), aligned with the simulated liftoff "
+             f"({cmp.time_offset:+.4f} s)",
+             "errors are predicted minus measured"]
+    lines += [f"note: {n}" for n in cmp.notes]
+    return "\n".join(lines)
+
+
+def _km(metres: float | None) -> str:
+    return "inf" if metres is None or not math.isfinite(metres) else f"{metres / 1e3:.3f} km"
+
+
+def kick_report(result: KickResult, turn_altitude: float, label: str) -> str:
+    """The pitchover that meets the target and the orbit it gives."""
+    o = result.orbit
+    period = "unbound" if o.period is None else f"{o.period:.1f} s ({o.period / 60:.2f} min)"
+    cut = result.flight.find("burnout")[-1]  # the final stage's: the solution reaches cutoff
+    lines = [f"{result.flight.name}  ({label})",
+             f"pitchover             {result.pitchover:.6f} deg at {turn_altitude:g} m above the site",
+             f"perigee               {_km(o.perigee_altitude)} above sea level",
+             f"apogee                {_km(o.apogee_altitude)} above sea level",
+             f"semi-major axis       {_km(o.semi_major_axis)}",
+             f"eccentricity          {o.eccentricity:.6f}",
+             f"period                {period}",
+             f"cutoff angle          {math.degrees(cut.flight_path_angle):.4f} deg (flight-path, at final cutoff)",
+             f"in orbit              {'yes' if o.in_orbit else 'no'}"]
+    if len(result.roots) > 1:
+        others = ", ".join(f"{k:.6f}" for k in result.roots if k != result.pitchover)
+        lines.append(f"also meets the target at {others} deg")
+    lines.append(f"({result.evaluations} flights)")
+    return "\n".join(lines)
+
+
+#: Row labels of the Monte Carlo statistics (keys of ``MonteCarlo.statistics()``).
+_MC_LABELS = {"apogee": "apogee [m]", "apogee_time": "time of apogee [s]", "max_speed": "max speed [m/s]",
+              "max_mach": "max Mach", "max_dynamic_pressure": "max dyn. pressure [Pa]",
+              "impact_downrange": "impact downrange [m]", "perigee_altitude": "orbit perigee [m]"}
+
+
+def montecarlo_table(mc: MonteCarlo, percentiles: tuple[int, ...]) -> str:
+    """Mean, spread and percentiles of each result that some flight reached."""
+    stats = mc.statistics()
+    columns = ["mean", "std", "min"] + [f"p{p}" for p in percentiles] + ["max"]
+    lines = [f"{'':<24}" + "".join(f"{c:>12}" for c in columns)]
+    for name, s in stats.items():
+        if s is not None:
+            lines.append(f"{_MC_LABELS.get(name, name):<24}" + "".join(f" {s[c]:>11.6g}" for c in columns))
+    return "\n".join(lines)
+
+
+def montecarlo_csv(mc: MonteCarlo, results: tuple[str, ...]) -> str:
+    """One row a flight: its number, the sampled inputs, the results and the failure (if any)."""
+    names = list(mc.inputs)
+    lines = [",".join(["flight", *names, *results, "failure"])]
+    for i in range(mc.n):
+        cells = [str(i)] + [repr(float(mc.inputs[k][i])) for k in names]
+        cells += ["" if not np.isfinite(x) else repr(float(x)) for x in mc.results[i]]
+        cells.append('"' + mc.failures[i].replace('"', "'") + '"' if mc.failures[i] else "")
+        lines.append(",".join(cells))
+    return "\n".join(lines) + "\n"

@@ -3,9 +3,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
+
+from rocketperf._json import json_ready
 
 #: Columns of a state, in order.
 STATE = ("mass", "speed", "flight_path_angle", "altitude", "downrange")
@@ -16,7 +18,7 @@ class Event:
     """Something that happened at an instant.  Angles in radians here."""
 
     kind: str
-    stage: Optional[int]
+    stage: int | None
     time: float
     mass: float
     speed: float
@@ -49,19 +51,17 @@ class Orbit:
     eccentricity: float
     perigee_altitude: float
     apogee_altitude: float
-    period: Optional[float]
+    period: float | None
     energy: float
     in_orbit: bool
 
     def as_dict(self) -> dict[str, Any]:
-        d = dict(self.__dict__)
-        for k, v in d.items():
-            if isinstance(v, float) and not math.isfinite(v):
-                d[k] = None
-        return d
+        """JSON form: the fields, a non-finite float (an unbound orbit's apogee) as None."""
+        out: dict[str, Any] = json_ready(dict(self.__dict__))
+        return out
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Flight:
     """A flown trajectory.
 
@@ -70,6 +70,9 @@ class Flight:
     ``downrange``, ``mach``, ``dynamic_pressure``, ``thrust``, ``drag``,
     ``acceleration`` (dv/dt), ``density``, ``stage`` (1 = bottom), ``radius`` (from the
     planet's centre) and ``inertial_speed`` (ground speed plus the ground's rotation).
+
+    Two flights compare equal only when they are the same object (``eq=False``): the
+    arrays have no one truth value to compare fields by.
     """
 
     name: str
@@ -87,7 +90,7 @@ class Flight:
     max_acceleration: Maximum
     final: Event
     planet: dict[str, float]
-    orbit: Optional[Orbit]
+    orbit: Orbit | None
     warnings: tuple[str, ...]
     counts: dict[str, int] = field(default_factory=dict)
 
@@ -99,18 +102,18 @@ class Flight:
             return self.aux[:, AUX_NAMES.index(name)]
         raise AttributeError(name)
 
-    def find(self, kind: str, stage: Optional[int] = None) -> list[Event]:
+    def find(self, kind: str, stage: int | None = None) -> list[Event]:
         """Events of ``kind`` (and ``stage`` when given), in time order."""
         return [e for e in self.events if e.kind == kind and (stage is None or e.stage == stage)]
 
     @property
-    def apogee(self) -> Optional[Event]:
+    def apogee(self) -> Event | None:
         """The highest apogee event, or None when the run ended before one."""
         found = self.find("apogee")
         return max(found, key=lambda e: e.altitude) if found else None
 
     @property
-    def impact(self) -> Optional[Event]:
+    def impact(self) -> Event | None:
         found = self.find("impact")
         return found[0] if found else None
 

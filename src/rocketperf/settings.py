@@ -3,12 +3,24 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import IntEnum
 
 from rocketperf.errors import InputError
 from rocketperf.integrate.tableaux import DEFAULT_METHOD, METHODS
-from rocketperf.models._checks import non_negative, positive
+from rocketperf.models._checks import non_negative, positive, real
 
-UNTIL_CHOICES = ("impact", "apogee", "burnout", "orbit")
+
+class Until(IntEnum):
+    """The event that ends a run (``simulation.until``, ``--until``); the compiled core sees the code."""
+
+    IMPACT = 0
+    APOGEE = 1
+    BURNOUT = 2  # of the final stage
+    ORBIT = 3
+
+
+#: The names of :class:`Until`, as written in files and on the command line.
+UNTIL_CHOICES = tuple(u.name.lower() for u in Until)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -53,7 +65,9 @@ class Settings:
         for key in ("step", "rtol", "atol", "orbit_rtol", "orbit_atol", "max_time"):
             object.__setattr__(self, key, positive(f"simulation.{key}", getattr(self, key)))
         object.__setattr__(self, "min_perigee", non_negative("simulation.min_perigee", self.min_perigee))
-        if not (isinstance(self.max_step, (int, float)) and self.max_step > 0):  # inf allowed
+        max_step = real(self.max_step)
+        if max_step is None or not max_step > 0:  # inf allowed: no limit
             raise InputError(f"simulation.max_step: must be > 0, got {self.max_step!r}")
+        object.__setattr__(self, "max_step", max_step)
         if self.until not in UNTIL_CHOICES:
             raise InputError(f"simulation.until: got {self.until!r}; choose one of {', '.join(UNTIL_CHOICES)}")

@@ -1,11 +1,10 @@
 """``simulate(vehicle, ...) -> Flight``: the one entry point of a run."""
 from __future__ import annotations
 
-from typing import Optional
-
 import numpy as np
 
 from rocketperf import dynamics as d
+from rocketperf._jit import Array
 from rocketperf.errors import InputError
 from rocketperf.flight import EVENT_NAMES, NO_LIFTOFF, OK, STEP_LIMIT, fly
 from rocketperf.integrate.tableaux import get_method
@@ -21,7 +20,7 @@ class FlightError(RuntimeError):
     """The run could not be completed (e.g. the vehicle never lifts off)."""
 
 
-def run_packed(pk: Packed, settings: Settings):
+def run_packed(pk: Packed, settings: Settings) -> tuple[Array, Array, Array, Array, Array, Array, Array, int]:
     """Call the compiled core on packed arrays; returns its raw tuple."""
     tab = get_method(settings.method)
     return fly(tab.A, tab.b, tab.c, tab.e, tab.e3, tab.adaptive, tab.error_order,
@@ -36,23 +35,29 @@ def _event(row: np.ndarray) -> Event:
     return Event(EVENT_NAMES[int(row[0])], stage if stage > 0 else None, *map(float, row[2:8]))
 
 
-def orbit_of(ev: Event, planet: Planet, pk: Packed, min_perigee: float) -> Orbit:
-    """Elements of the state of ``ev``; altitudes above sea level."""
-    r = pk.P[d.P_RADIUS] + pk.P[d.P_SITE_ALT] + ev.altitude
-    el = elements(r, ev.speed, ev.flight_path_angle, planet.mu, pk.P[d.P_VROT_IN] * r,
-                  pk.P[d.P_VROT_CROSS] * r)
-    perigee = float(el[R_PERIGEE] - planet.radius)
+def cutoff_orbit(P: np.ndarray, altitude: float, speed: float, flight_path_angle: float) -> Orbit:
+    """The orbit of a state (at final cutoff) of a run packed into ``P``; altitudes above sea level.
+
+    ``altitude`` [m] above the site, ``speed`` [m/s] over the ground, ``flight_path_angle``
+    [rad].  The same elements, radius and in-orbit test as the compiled core's check at
+    final cutoff (:func:`rocketperf.flight._final_cutoff`): in orbit when bound with the
+    perigee above ``P[P_MINPERI]`` (``Settings.min_perigee``).
+    """
+    r = P[d.P_RADIUS] + P[d.P_SITE_ALT] + altitude
+    el = elements(r, speed, flight_path_angle, P[d.P_MU], P[d.P_VROT_IN] * r, P[d.P_VROT_CROSS] * r)
+    perigee = float(el[R_PERIGEE] - P[d.P_RADIUS])
     bound = el[ECC] < 1.0
     return Orbit(semi_major_axis=float(el[SMA]), eccentricity=float(el[ECC]), perigee_altitude=perigee,
-                 apogee_altitude=float(el[R_APOGEE] - planet.radius), energy=float(el[ENERGY]),
+                 apogee_altitude=float(el[R_APOGEE] - P[d.P_RADIUS]), energy=float(el[ENERGY]),
                  period=float(el[PERIOD]) if bound else None,
-                 in_orbit=bool(bound and perigee > min_perigee))
+                 in_orbit=bool(bound and perigee > P[d.P_MINPERI]))
 
 
-def inertial_speed(Y: np.ndarray, radius: np.ndarray, pk: Packed) -> np.ndarray:
+def inertial_speed(Y: Array, radius: Array, pk: Packed) -> Array:
     """[m/s] speed relative to the planet's centre: ground speed plus the ground's rotation."""
     u_in, u_cross = pk.P[d.P_VROT_IN] * radius, pk.P[d.P_VROT_CROSS] * radius
-    return np.sqrt((Y[:, 1] * np.cos(Y[:, 2]) + u_in) ** 2 + u_cross ** 2 + (Y[:, 1] * np.sin(Y[:, 2])) ** 2)
+    speed: Array = np.sqrt((Y[:, 1] * np.cos(Y[:, 2]) + u_in) ** 2 + u_cross ** 2 + (Y[:, 1] * np.sin(Y[:, 2])) ** 2)
+    return speed
 
 
 def _drag_warnings(vehicle: Vehicle, max_mach: float) -> list[str]:
@@ -76,9 +81,9 @@ def _drag_warnings(vehicle: Vehicle, max_mach: float) -> list[str]:
     return out
 
 
-def simulate(vehicle: Vehicle, site: Optional[Site] = None, launch: Optional[Launch] = None,
-             planet: Optional[Planet] = None, settings: Optional[Settings] = None,
-             start: Optional[InFlight] = None) -> Flight:
+def simulate(vehicle: Vehicle, site: Site | None = None, launch: Launch | None = None,
+             planet: Planet | None = None, settings: Settings | None = None,
+             start: InFlight | None = None) -> Flight:
     """Fly ``vehicle`` from ``site`` and return the :class:`Flight`.
 
     ``start`` releases the vehicle in flight instead of on the pad; stage 1
@@ -113,7 +118,7 @@ def simulate(vehicle: Vehicle, site: Optional[Site] = None, launch: Optional[Lau
         warnings.append("planet.rotation_rate only enters the inertial velocity of the orbit elements; "
                         "the trajectory itself is flown over a non-rotating planet (docs/orbit.md)")
     cut = [e for e in events if e.kind == "burnout" and e.stage == len(vehicle.stages)]
-    orbit = orbit_of(cut[0], planet, pk, settings.min_perigee) if cut else None
+    orbit = cutoff_orbit(pk.P, cut[0].altitude, cut[0].speed, cut[0].flight_path_angle) if cut else None
     final = Event("final", None, float(stats[13]), *map(float, stats[8:13]))
     radius = planet.radius + site.altitude + Y[:, 3]
     return Flight(

@@ -9,7 +9,8 @@ import sys
 from pathlib import Path
 
 import pytest
-from test_config import BASE, edit, write_vehicle
+from support.cli import cli, only_warnings, rocketperf
+from support.vehicles import BASE, edit, write_vehicle
 
 from rocketperf.cli import main
 from rocketperf.io.config import list_presets
@@ -22,21 +23,11 @@ STATE_KEYS = {"time", "altitude", "speed", "flight_path_angle", "downrange", "ma
 EARTH_RADIUS = 6_378_100.0  # [m] the default planet (thesis main.m, constants.py)
 
 
-def rocketperf(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
-    """Run ``python -m rocketperf ARGS`` as a user would."""
-    return subprocess.run([sys.executable, "-m", "rocketperf", *args], capture_output=True,
-                          text=True, cwd=cwd, timeout=120)
-
-
-def only_warnings(stderr: str) -> bool:
-    return all(line.startswith("rocketperf: warning: ") for line in stderr.splitlines())
-
-
 # ----------------------------------------------------------------------------- fly, presets
 
 @pytest.mark.parametrize("preset", PRESETS)
 def test_fly_every_preset(preset):
-    run = rocketperf("fly", preset)
+    run = cli("fly", preset)
     assert run.returncode == 0, run.stderr
     assert only_warnings(run.stderr), run.stderr
     assert f"({preset}.toml, method dop853)" in run.stdout
@@ -55,14 +46,14 @@ def test_thesis_presets_fly_through_apogee_to_impact(preset, capsys):
 
 
 def test_fly_default_is_rrc_2018_and_units_imperial():
-    run = rocketperf("fly", "--units", "imperial")
+    run = cli("fly", "--units", "imperial")
     assert run.returncode == 0, run.stderr
     assert "(rrc-2018.toml" in run.stdout
     assert "altitude ft" in run.stdout and "speed ft/s" in run.stdout and "mass lb" in run.stdout
 
 
 def test_json_keys_and_types():
-    run = rocketperf("fly", "rrc-2018", "--json")
+    run = cli("fly", "rrc-2018", "--json")
     assert run.returncode == 0, run.stderr
     s = json.loads(run.stdout)  # stdout holds the JSON summary only
     assert isinstance(s["name"], str) and s["method"] == "dop853"
@@ -81,7 +72,7 @@ def test_json_keys_and_types():
 
 
 def test_json_of_a_three_stage_flight_has_every_staging():
-    s = json.loads(rocketperf("fly", "three-stage", "--json").stdout)
+    s = json.loads(cli("fly", "three-stage", "--json").stdout)
     staged = [(e["kind"], e["stage"]) for e in s["events"] if e["stage"] is not None]
     for k in (1, 2, 3):
         assert ("burnout", k) in staged and ("ignition", k) in staged
@@ -95,7 +86,7 @@ def test_until_apogee_ends_there(capsys):
 
 
 def test_presets_lists_every_preset():
-    run = rocketperf("presets")
+    run = cli("presets")
     assert run.returncode == 0 and run.stderr == ""
     names = [line.split()[0] for line in run.stdout.splitlines()]
     assert names == PRESETS and len(names) >= 4
@@ -128,7 +119,7 @@ def read_csv(path: Path) -> tuple[list[str], list[dict[str, float]]]:
 
 def test_csv_columns(tmp_path):
     out = tmp_path / "flight.csv"
-    run = rocketperf("fly", "rrc-2018", "--csv", str(out))
+    run = cli("fly", "rrc-2018", "--csv", str(out))
     assert run.returncode == 0, run.stderr
     header, rows = read_csv(out)
     assert header[:12] == ["time_s", "mass_kg", "speed_m_s", "altitude_m",
@@ -161,7 +152,7 @@ def test_csv_inertial_speed_adds_the_ground_rotation(tmp_path):
 
 def test_plot_files(tmp_path):
     folder = tmp_path / "plots"
-    run = rocketperf("fly", "two-stage", "--plot", str(folder))
+    run = cli("fly", "two-stage", "--plot", str(folder))
     assert run.returncode == 0, run.stderr
     names = sorted(p.name for p in folder.iterdir())
     assert names == sorted(f"{n}.png" for n in ("mass", "speed", "altitude", "flight_path_angle",

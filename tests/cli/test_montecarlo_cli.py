@@ -5,7 +5,7 @@ import csv
 import json
 
 import pytest
-from test_cli import rocketperf
+from support.cli import cli
 
 DISPERSIONS = """
 [dispersions]
@@ -23,13 +23,13 @@ def dispersions(tmp_path):
 
 
 def test_the_preset_s_own_dispersions():
-    run = rocketperf("montecarlo", "rrc-2018", "-n", "20", "--seed", "1", "--json")
+    run = cli("montecarlo", "rrc-2018", "-n", "20", "--seed", "1", "--json")
     assert run.returncode == 0, run.stderr
     assert json.loads(run.stdout)["dispersed"][0] == "stage.1.propellant_mass"
 
 
 def test_json_summary(dispersions):
-    run = rocketperf("montecarlo", "rrc-2018", "-n", "40", "--seed", "5", "--json",
+    run = cli("montecarlo", "rrc-2018", "-n", "40", "--seed", "5", "--json",
                      "--dispersions", str(dispersions))
     assert run.returncode == 0, run.stderr
     out = json.loads(run.stdout)
@@ -46,10 +46,10 @@ def test_csv_rows_are_the_same_whatever_the_jobs(tmp_path, dispersions):
     rows = []
     for jobs in ("1", "2"):
         out = tmp_path / f"mc{jobs}.csv"
-        run = rocketperf("montecarlo", "rrc-2018", "-n", "30", "--seed", "9", "--jobs", jobs,
+        run = cli("montecarlo", "rrc-2018", "-n", "30", "--seed", "9", "--jobs", jobs,
                          "--dispersions", str(dispersions), "--csv", str(out))
         assert run.returncode == 0, run.stderr
-        rows.append(list(csv.reader(out.open())))
+        rows.append(list(csv.reader(out.read_text().splitlines())))
     assert rows[0] == rows[1]
     head = rows[0][0]
     assert head[:4] == ["flight", "stage.1.propellant_mass", "stage.1.cd_scale", "launch.elevation"]
@@ -58,7 +58,7 @@ def test_csv_rows_are_the_same_whatever_the_jobs(tmp_path, dispersions):
 
 def test_plots(tmp_path, dispersions):
     folder = tmp_path / "p"
-    run = rocketperf("montecarlo", "rrc-2018", "-n", "30", "--seed", "1", "--dispersions",
+    run = cli("montecarlo", "rrc-2018", "-n", "30", "--seed", "1", "--dispersions",
                      str(dispersions), "--plot", str(folder))
     assert run.returncode == 0, run.stderr
     names = sorted(p.name for p in folder.iterdir())
@@ -76,7 +76,7 @@ def test_bad_dispersion_files(tmp_path, text, match):
     bad.write_text(text)
     out = tmp_path / "keep.csv"
     out.write_text("precious\n")
-    run = rocketperf("montecarlo", "rrc-2018", "-n", "5", "--dispersions", str(bad), "--csv", str(out))
+    run = cli("montecarlo", "rrc-2018", "-n", "5", "--dispersions", str(bad), "--csv", str(out))
     assert run.returncode == 2
     assert run.stderr.startswith("rocketperf: error: ") and "bad.toml" in run.stderr and match in run.stderr
     assert "Traceback" not in run.stderr
@@ -84,7 +84,7 @@ def test_bad_dispersion_files(tmp_path, text, match):
 
 
 def test_missing_dispersions(tmp_path):
-    run = rocketperf("montecarlo", "two-stage", "-n", "5")
+    run = cli("montecarlo", "two-stage", "-n", "5")
     assert run.returncode == 2 and "two-stage.toml: no [dispersions] table" in run.stderr
-    run = rocketperf("montecarlo", "rrc-2018", "-n", "5", "--dispersions", str(tmp_path / "none.toml"))
+    run = cli("montecarlo", "rrc-2018", "-n", "5", "--dispersions", str(tmp_path / "none.toml"))
     assert run.returncode == 2 and "cannot read" in run.stderr

@@ -1,41 +1,12 @@
-"""Small vehicles with closed-form answers, shared by the core tests."""
+"""Fixtures of the core tests; the helpers (stage, closed forms) are in ``support``."""
 from __future__ import annotations
-
-import math
 
 import pytest
 
-from rocketperf import ConstantCD, ConstantThrust, Launch, Planet, Settings, Site, Stage, Vehicle, simulate
-
-G0 = 9.80665  # standard gravity [m/s^2], CGPM 1901
-
-
-def stage(thrust: float = 4690.0, isp: float = 197.0, structure: float = 24.0,
-          propellant: float = 10.6, payload: float = 0.0, cd: float = 0.0, delay: float = 0.0) -> Stage:
-    """A constant-thrust stage (defaults: ERRATA's Preset 3 stage)."""
-    return Stage(isp=isp, area=math.pi * 0.155194 ** 2 / 4, structure_mass=structure,
-                 propellant_mass=propellant, payload_mass=payload, propulsion=ConstantThrust(thrust=thrust),
-                 aero=ConstantCD(cd=cd), ignition_delay=delay)
-
-
-def vertical_closed_form(T: float, isp: float, m0: float, mf: float, g: float) -> dict[str, float]:
-    """ERRATA Eq. 5.3 (corrected): vertical, drag-free, constant thrust, constant g."""
-    c = isp * G0
-    mdot = T / c
-    tb = (m0 - mf) / mdot
-    vbo = c * math.log(m0 / mf) - g * tb
-    hbo = (c / mdot) * (mf * math.log(mf / m0) + m0 - mf) - 0.5 * g * tb * tb
-    apex = hbo + vbo * vbo / (2 * g)
-    t_apex = tb + vbo / g
-    return {"tb": tb, "vbo": vbo, "hbo": hbo, "apex": apex, "t_apex": t_apex,
-            "t_impact": t_apex + math.sqrt(2 * apex / g), "v_impact": math.sqrt(2 * g * apex)}
+from rocketperf import Planet
 
 
 @pytest.fixture(scope="session")
 def uniform() -> Planet:
+    """The default planet with uniform gravity g0 (the closed forms' constant g)."""
     return Planet(gravity="uniform")
-
-
-def fly_vertical(settings: Settings, planet: Planet, st: Stage | None = None):
-    return simulate(Vehicle(name="v", stages=(st or stage(),)), Site(), Launch(elevation=90.0),
-                    planet, settings)

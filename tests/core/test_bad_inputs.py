@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import stage
+from support import stage
 
 from rocketperf import (ConstantCD, DragProfile, InputError, Launch, Planet, Settings, Site, Stage,
                         ThrustCurve, Vehicle, simulate)

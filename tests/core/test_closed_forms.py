@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import G0, fly_vertical, stage, vertical_closed_form
+from support import G0, fly_vertical, stage, vertical_closed_form
 
 from rocketperf import DragProfile, Launch, Planet, Settings, Site, Stage, ThrustCurve, Vehicle, simulate
 from rocketperf.integrate.tableaux import METHODS

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import stage
+from support import stage
 
 from rocketperf import InFlight, Launch, Planet, Settings, Site, Vehicle, simulate
 

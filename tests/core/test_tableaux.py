@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import G0, stage, vertical_closed_form
+from support import G0, stage, vertical_closed_form
 
 from rocketperf import Launch, Planet, Settings, Site, Vehicle, simulate
 from rocketperf.integrate.tableaux import METHODS, RALSTON4

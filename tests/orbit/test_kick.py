@@ -13,7 +13,6 @@ import math
 import pytest
 
 from rocketperf import InputError, Launch, Settings, cli, simulate
-from rocketperf.commands_orbit import COMMANDS as ORBIT_COMMANDS
 from rocketperf.io.config import RunConfig, load_vehicle
 from rocketperf.studies.kick import KickResult, NoSolution, solve_pitchover
 
@@ -93,9 +92,8 @@ def test_bad_requests(preset, kwargs, words):
 
 
 @pytest.fixture()
-def kick_cli(monkeypatch):
-    """``rocketperf`` with the kick command registered (as the CLI does)."""
-    monkeypatch.setitem(cli.COMMANDS, "kick", ORBIT_COMMANDS["kick"])
+def kick_cli():
+    """``rocketperf`` in-process."""
     return cli.main
 
 

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
+import stat
 
 import numpy as np
 import pytest
@@ -33,6 +35,20 @@ def test_plot_written_atomically(tmp_path, until):
     assert path == out / FILE_NAME
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert [p.name for p in out.iterdir()] == [FILE_NAME]  # no temporary file left
+
+
+@pytest.mark.skipif(os.name != "posix", reason="file modes are POSIX")
+@pytest.mark.parametrize("umask, mode", [(0o022, 0o644), (0o077, 0o600), (0o002, 0o664)])
+def test_plot_file_mode_follows_the_umask(tmp_path, umask, mode):
+    cfg = load_vehicle("small-launcher")
+    f = simulate(cfg.vehicle, cfg.site, cfg.launch, cfg.planet,
+                 dataclasses.replace(cfg.settings, until="burnout"))
+    old = os.umask(umask)
+    try:
+        path = plot_trajectory_curved(f, f.planet["radius"], cfg.site.altitude, tmp_path)
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE(path.stat().st_mode) == mode  # as any new file, not the temporary's 0600
 
 
 def test_plot_needs_a_time_series(tmp_path):

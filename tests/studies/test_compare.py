@@ -7,7 +7,6 @@ errors stay within what the noise allows.
 """
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import types
@@ -17,7 +16,8 @@ import pytest
 
 from rocketperf import (ConstantCD, ConstantThrust, InputError, Launch, Planet, Settings, Site, Stage,
                         Vehicle, simulate)
-from rocketperf.commands_studies import COMMANDS
+from rocketperf.cli import build_parser
+from rocketperf.cli import compare as compare_command
 from rocketperf.io.flightlog import FlightLog, read_log
 from rocketperf.studies import compare_log, find_liftoff
 
@@ -159,18 +159,16 @@ def test_command_json_table_and_plot(flight, tmp_path, capsys):
     log = tmp_path / "flight.csv"
     log.write_text("time,altitude\n" + "".join(f"{float(x)!r},{float(y)!r}\n" for x, y in zip(flight.time + 2, flight.altitude)))
     cfg = types.SimpleNamespace(vehicle=VEHICLE, site=Site(), launch=Launch(), planet=Planet(), settings=DENSE)
-    add, run = COMMANDS["compare"]
-    parser = argparse.ArgumentParser()
-    add(parser)
-    args = parser.parse_args(["errata-1", str(log), "--json", "--plot", str(tmp_path / "figs")])
-    assert run(args, lambda a: cfg) == 0
+    parser = build_parser()
+    args = parser.parse_args(["compare", "errata-1", str(log), "--json", "--plot", str(tmp_path / "figs")])
+    assert compare_command.study(args, cfg) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["apogee_error_m"] == pytest.approx(0.0, abs=1e-3) and d["rms_error_m"] == pytest.approx(0.0, abs=1e-3)
     assert [p.name for p in (tmp_path / "figs").iterdir()] == ["comparison_altitude.png"]
-    args = parser.parse_args([str(log)])  # VEHICLE is optional: LOG alone
+    args = parser.parse_args(["compare", str(log)])  # VEHICLE is optional: LOG alone
     assert args.log == str(log)
-    assert run(args, lambda a: cfg) == 0
+    assert compare_command.study(args, cfg) == 0
     out = capsys.readouterr().out
     assert "measured" in out and "predicted" in out and "RMS" in out
     with pytest.raises(InputError, match="cannot read"):
-        run(parser.parse_args([str(tmp_path / "none.csv")]), lambda a: cfg)
+        compare_command.study(parser.parse_args(["compare", str(tmp_path / "none.csv")]), cfg)

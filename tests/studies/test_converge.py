@@ -7,7 +7,6 @@ the run (burnout is stepped onto).
 """
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import types
@@ -17,7 +16,9 @@ import pytest
 
 from rocketperf import (ConstantCD, ConstantThrust, DragProfile, InputError, Launch, Planet, Settings,
                         Site, Stage, ThrustCurve, Vehicle)
-from rocketperf.commands_studies import COMMANDS, parse_steps
+from rocketperf.cli import build_parser
+from rocketperf.cli import converge as converge_command
+from rocketperf.cli.converge import parse_steps
 from rocketperf.integrate.tableaux import METHODS
 from rocketperf.simulation import simulate
 from rocketperf.studies import convergence, limiters
@@ -157,14 +158,12 @@ def test_limiters_name_layers_not_thrust_curves():
 
 
 def test_command_table_json_and_plots(capsys, tmp_path):
-    add, run = COMMANDS["converge"]
     cfg = types.SimpleNamespace(vehicle=SMOOTH, site=SMOOTH_SITE, launch=Launch(), planet=Planet(),
                                 settings=Settings())
-    parser = argparse.ArgumentParser()
-    add(parser)
-    args = parser.parse_args(["smooth", "--steps", "0.2:0.025", "--all-methods", "--json",
+    parser = build_parser()
+    args = parser.parse_args(["converge", "smooth", "--steps", "0.2:0.025", "--all-methods", "--json",
                               "--plot", str(tmp_path / "figs")])
-    assert run(args, lambda a: cfg) == 0
+    assert converge_command.study(args, cfg) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["method"] == "rk4" and [r["step"] for r in d["rows"]] == [0.2, 0.1, 0.05, 0.025]
     assert [m["method"] for m in d["methods"]] == FIXED
@@ -173,9 +172,8 @@ def test_command_table_json_and_plots(capsys, tmp_path):
                            ("mass", "speed", "altitude", "flight_path_angle", "downrange"))
     assert all((tmp_path / "figs" / n).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for n in files)
 
-    ns = argparse.Namespace(vehicle="smooth", method="midpoint", steps="0.1,0.05,0.025", all_methods=False,
-                            json=False, plot=None)
-    assert run(ns, lambda a: cfg) == 0
+    ns = parser.parse_args(["converge", "smooth", "--method", "midpoint", "--steps", "0.1,0.05,0.025"])
+    assert converge_command.study(ns, cfg) == 0
     out = capsys.readouterr().out
     assert "midpoint (nominal order 2)" in out and "difference [m]" in out and "0.025" in out
 

@@ -6,7 +6,6 @@ arithmetic is written out in the comments.  None is a number the code printed.
 """
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import types
@@ -17,7 +16,8 @@ from scipy.integrate import solve_ivp
 
 from rocketperf import (ConstantCD, ConstantThrust, InputError, Launch, Planet, Settings, Site, Stage,
                         ThrustCurve, Vehicle, simulate)
-from rocketperf.commands_studies import COMMANDS
+from rocketperf.cli import build_parser
+from rocketperf.cli import handcalc as handcalc_command
 from rocketperf.studies import Burn, hand_calculation, n_stage_estimate
 
 G0 = 9.80665  # [m/s^2] standard gravity
@@ -191,19 +191,17 @@ def test_json_keys_and_command(capsys):
     assert {"burnout_time", "burnout_speed", "burnout_altitude"} <= set(d["stages"][0])
     assert {"apogee", "apogee_time"} <= set(d["drag_free"]) and {"apogee", "apogee_time"} <= set(d["simulated"])
 
-    add, run = COMMANDS["handcalc"]
     cfg = types.SimpleNamespace(vehicle=THREE, site=Site(), launch=Launch(), planet=Planet(), settings=Settings())
-    parser = argparse.ArgumentParser()
-    add(parser)
-    args = parser.parse_args(["three-stage", "--speed", "400", "--density", "0.7", "--json"])
-    assert run(args, lambda a: cfg) == 0
+    parser = build_parser()
+    args = parser.parse_args(["handcalc", "three-stage", "--speed", "400", "--density", "0.7", "--json"])
+    assert handcalc_command.study(args, cfg) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["apogee"] == pytest.approx(27301.07119, rel=1e-9)
     assert out["drag_free"]["apogee_time"] == pytest.approx(126.0375006, rel=1e-8)
 
-    assert run(argparse.Namespace(vehicle="x", speed="400", density="0.7", json=False), lambda a: cfg) == 0
+    assert handcalc_command.study(parser.parse_args(["handcalc", "--speed", "400", "--density", "0.7"]), cfg) == 0
     table = capsys.readouterr().out
     assert "hand calc" in table and "simulation" in table and "%" in table
     assert "27301.1" in table and "stage 3 burnout speed" in table
     with pytest.raises(InputError, match="--speed"):
-        run(argparse.Namespace(vehicle="x", speed="fast", density=None, json=False), lambda a: cfg)
+        handcalc_command.study(parser.parse_args(["handcalc", "--speed", "fast"]), cfg)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from rocketperf import ConstantCD, ConstantThrust, InputError, Launch, Planet, Settings, Site, Stage, Vehicle
-from rocketperf.studies.montecarlo import Base, parse_dispersions, run_montecarlo
+from rocketperf.studies.montecarlo import Base, parse_dispersions, run_montecarlo, worker_context
 
 G0 = 9.80665
 T, ISP, STRUCT, PROP = 4690.0, 197.0, 24.0, 10.6  # ERRATA Preset 3 stage
@@ -57,6 +57,18 @@ def test_same_seed_same_flights_whatever_the_jobs():
     assert np.array_equal(one.results, two.results, equal_nan=True)
     other = run_montecarlo(_base(), ds, 120, seed=12, jobs=2)
     assert not np.array_equal(one.results, other.results, equal_nan=True)
+
+
+def test_two_workers_give_the_flights_of_one_process():
+    # workers started by forkserver/spawn (never fork), with failures among the flights
+    assert worker_context().get_start_method() in ("forkserver", "spawn")
+    ds = parse_dispersions({"stage.1.structure_mass": {"low": -5.0, "high": 30.0},
+                            "stage.1.isp": {"sigma_percent": 3.0}}, 1, "d.toml")
+    one = run_montecarlo(_base(), ds, 50, seed=5, jobs=1)
+    two = run_montecarlo(_base(), ds, 50, seed=5, jobs=2)
+    assert two.jobs == 2 and one.failures == two.failures and any(one.failures)
+    assert np.array_equal(one.results, two.results, equal_nan=True)
+    assert all(np.array_equal(one.inputs[k], two.inputs[k]) for k in one.inputs)
 
 
 def test_failed_flights_are_counted_with_their_reason():

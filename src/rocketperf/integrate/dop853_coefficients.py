@@ -1,10 +1,47 @@
+# SPDX-License-Identifier: BSD-3-Clause
+#
+# The numbers in this file are copied from SciPy,
+# scipy/integrate/_ivp/dop853_coefficients.py, under SciPy's licence:
+#
+# Copyright (c) 2001-2002 Enthought, Inc. 2003, SciPy Developers.
+# All rights reserved.
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions
+# are met:
+#
+# 1. Redistributions of source code must retain the above copyright
+#    notice, this list of conditions and the following disclaimer.
+#
+# 2. Redistributions in binary form must reproduce the above
+#    copyright notice, this list of conditions and the following
+#    disclaimer in the documentation and/or other materials provided
+#    with the distribution.
+#
+# 3. Neither the name of the copyright holder nor the names of its
+#    contributors may be used to endorse or promote products derived
+#    from this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+# "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+# LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR
+# A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT
+# OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL,
+# SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT
+# LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS OF USE,
+# DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED AND ON ANY
+# THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT LIABILITY, OR TORT
+# (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN ANY WAY OUT OF THE USE
+# OF THIS SOFTWARE, EVEN IF ADVISED OF THE POSSIBILITY OF SUCH DAMAGE.
 """Coefficients of the DOP853 method of Dormand & Prince (Hairer, Norsett & Wanner,
 *Solving Ordinary Differential Equations I*, 2nd ed., Sec. II.10; Fortran DOP853).
 
 Numbers as published in SciPy's ``scipy/integrate/_ivp/dop853_coefficients.py``
-(BSD-3-Clause, Copyright (c) 2001-2002 Enthought, Inc. and 2003 SciPy Developers),
-restricted to the 12 stages of the solution formula and the two error estimators.
-Row 12 of ``A`` holds the weights ``B``.
+(BSD-3-Clause: the notice above, copyright line as in SciPy 1.17.1's LICENSE.txt):
+``A`` restricted to the 12 stages of the solution formula and the FSAL row (row 12
+holds the weights ``B``), ``C`` in full (its last three nodes serve only SciPy's dense
+output), and the two error estimators ``E3`` and ``E5``.
+``tests/crosscheck/test_dop853_scipy.py`` checks them against SciPy's, bit for bit.
 """
 import numpy as np
 

@@ -11,12 +11,13 @@ import math
 
 import numpy as np
 
-from rocketperf._jit import jit
+from rocketperf._jit import Args, Array, jit
 from rocketperf.dynamics import rates
 
 
 @jit
-def rk_step(args, t, y, h, A, b, c, K, tmp, y_new):
+def rk_step(args: Args, t: float, y: Array, h: float, A: Array, b: Array, c: Array, K: Array, tmp: Array,
+            y_new: Array) -> None:
     """Advance ``y`` by ``h``: ``y_new = y + h sum_i b_i K_i``; fills ``K``."""
     s = b.shape[0]
     n = y.shape[0]
@@ -36,7 +37,8 @@ def rk_step(args, t, y, h, A, b, c, K, tmp, y_new):
 
 
 @jit
-def error_norm(K, h, e, e3, y, y_new, rtol, atol):
+def error_norm(K: Array, h: float, e: Array, e3: Array, y: Array, y_new: Array, rtol: float,
+               atol: float) -> float:
     """RMS norm of the local error estimate scaled by ``atol + rtol |y|``.
 
     With ``e3`` non-empty this is Hairer's DOP853 estimate combining the
@@ -65,7 +67,7 @@ def error_norm(K, h, e, e3, y, y_new, rtol, atol):
 
 
 @jit
-def step_factor(err, error_order, rejected):
+def step_factor(err: float, error_order: int, rejected: bool) -> float:
     """Step-size multiplier after a step with error norm ``err`` (safety 0.9, in [0.2, 10])."""
     if err == 0.0:
         f = 10.0

@@ -14,7 +14,7 @@ import tomllib
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Optional, TypeVar
+from typing import Any, TypeVar
 
 from rocketperf.constants import R_AIR
 from rocketperf.errors import InputError
@@ -188,7 +188,7 @@ def _file(values: Mapping[str, Any], key: str, src: _Source) -> Path:
     return src.path.parent / Path(values[key]).expanduser()
 
 
-def _motor(values: Mapping[str, Any], src: _Source, section: str) -> Optional[MotorData]:
+def _motor(values: Mapping[str, Any], src: _Source, section: str) -> MotorData | None:
     if "motor" not in values:
         if "motor_name" in values:
             raise InputError(f"{src.at(section, 'motor_name')}: only used with motor = \"file\"")
@@ -199,7 +199,7 @@ def _motor(values: Mapping[str, Any], src: _Source, section: str) -> Optional[Mo
         raise InputError(f"{src.at(section, 'motor')}: {err}") from err
 
 
-def _propulsion(values: Mapping[str, Any], motor: Optional[MotorData], src: _Source,
+def _propulsion(values: Mapping[str, Any], motor: MotorData | None, src: _Source,
                 section: str) -> Propulsion:
     keys = SECTIONS["stage"]
     if motor is not None:

@@ -13,19 +13,19 @@ from __future__ import annotations
 import csv
 import math
 import re
-from dataclasses import dataclass
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable, Optional, Union
 
 import numpy as np
 
 from rocketperf.errors import InputError
-from rocketperf.io.units import FOOT
+from rocketperf.io.units import UNITS
+from rocketperf.studies.compare import FlightLog
 
-__all__ = ["FlightLog", "read_log", "LOG_UNITS", "LOG_REFERENCES"]
+__all__ = ["LOG_REFERENCES", "LOG_UNITS", "FlightLog", "read_log"]
 
-#: Altitude units a log may be in [m per unit].
-LOG_UNITS: dict[str, float] = {"m": 1.0, "ft": FOOT}
+#: Altitude units a log may be in [m per unit] (factors from :data:`rocketperf.io.units.UNITS`).
+LOG_UNITS: dict[str, float] = {name: UNITS["length"][name].factor for name in ("m", "ft")}
 #: What a log's altitude is measured from.
 LOG_REFERENCES = ("pad", "sea-level")
 #: Header names (normalised: lower case, units and brackets removed) taken as the time column.
@@ -35,48 +35,8 @@ _NOT_ALT = ("rate", "velocity", "speed", "accel", "acceleration", "vel", "max", 
 _UNIT_WORDS = {"s", "sec", "secs", "ms", "min", "m", "meters", "metres", "meter", "metre", "ft", "feet",
                "foot", "agl", "asl", "msl"}
 _COMMENTS = ("#", "%", "//", ";")
-_TIME_SCALE = {"ms": 1e-3, "min": 60.0}
-
-
-@dataclass(frozen=True, kw_only=True)
-class FlightLog:
-    """A measured altitude history.
-
-    Attributes
-    ----------
-    time : ndarray  [s] as logged (any origin), non-decreasing
-    altitude : ndarray  [m] above the pad (a sea-level log has had the site altitude removed)
-    name : str  where it came from
-    time_column, altitude_column : str  the columns used
-    units : str  the altitude unit of the file ("m" or "ft")
-    reference : str  "pad" or "sea-level", as the file was read
-    skipped : int  rows skipped because a chosen cell was not a finite number
-    """
-
-    time: np.ndarray
-    altitude: np.ndarray
-    name: str = "log"
-    time_column: str = "time"
-    altitude_column: str = "altitude"
-    units: str = "m"
-    reference: str = "pad"
-    skipped: int = 0
-
-    def __post_init__(self) -> None:
-        t = np.asarray(self.time, dtype=np.float64)
-        a = np.asarray(self.altitude, dtype=np.float64)
-        if t.ndim != 1 or t.shape != a.shape or len(t) < 4:
-            raise InputError(f"{self.name}: needs at least 4 (time, altitude) samples of equal count, "
-                             f"got {t.size} and {a.size}")
-        if not (np.all(np.isfinite(t)) and np.all(np.isfinite(a))):
-            raise InputError(f"{self.name}: time and altitude must be finite numbers")
-        back = np.nonzero(np.diff(t) < 0)[0]
-        if len(back):
-            i = int(back[0]) + 1
-            raise InputError(f"{self.name}: time must not decrease; sample {i + 1} ({t[i]:g} s) "
-                             f"follows {t[i - 1]:g} s")
-        object.__setattr__(self, "time", t)
-        object.__setattr__(self, "altitude", a)
+#: Time units a log's time header may name [s per unit] (seconds need no scaling).
+_TIME_SCALE = {name: UNITS["time"][name].factor for name in ("ms", "min")}
 
 
 def _normalise(name: str) -> list[str]:
@@ -106,7 +66,7 @@ def _detect_units(name: str) -> str:
     return "ft" if _unit_words(name) & {"ft", "feet", "foot"} else "m"
 
 
-def _split_header(line: str, sep: Optional[str], ncols: int) -> list[str]:
+def _split_header(line: str, sep: str | None, ncols: int) -> list[str]:
     if sep is not None:
         return [c.strip().strip('"') for c in next(csv.reader([line], delimiter=sep))]
     if ncols and len(re.split(r"\s{2,}|\t", line.strip())) == ncols:
@@ -122,13 +82,13 @@ def _split_header(line: str, sep: Optional[str], ncols: int) -> list[str]:
     return cells
 
 
-def _split(line: str, sep: Optional[str]) -> list[str]:
+def _split(line: str, sep: str | None) -> list[str]:
     if sep is None:
         return line.split()
     return [c.strip() for c in next(csv.reader([line], delimiter=sep))]
 
 
-def _number(cell: str) -> Optional[float]:
+def _number(cell: str) -> float | None:
     try:
         x = float(cell)
     except ValueError:
@@ -136,7 +96,7 @@ def _number(cell: str) -> Optional[float]:
     return x if math.isfinite(x) else None
 
 
-def _pick(spec: Optional[str], header: list[str], test: Callable[[str], bool], default: int, what: str,
+def _pick(spec: str | None, header: list[str], test: Callable[[str], bool], default: int, what: str,
           where: str) -> int:
     if spec is not None:
         s = str(spec).strip()
@@ -172,7 +132,7 @@ def _lines(path: Path) -> list[tuple[int, str, bool]]:
     return out
 
 
-def _layout(rows: list[tuple[int, str, bool]], where: str) -> tuple[Optional[str], list[str], int]:
+def _layout(rows: list[tuple[int, str, bool]], where: str) -> tuple[str | None, list[str], int]:
     """(separator, header cells, index of the first data row in ``rows``)."""
     body = [i for i, r in enumerate(rows) if not r[2]]
     if not body:
@@ -194,8 +154,8 @@ def _layout(rows: list[tuple[int, str, bool]], where: str) -> tuple[Optional[str
     return sep, [], start
 
 
-def read_log(path: Union[str, Path], time_column: Optional[str] = None,
-             altitude_column: Optional[str] = None, units: Optional[str] = None,
+def read_log(path: str | Path, time_column: str | None = None,
+             altitude_column: str | None = None, units: str | None = None,
              reference: str = "pad", site_altitude: float = 0.0) -> FlightLog:
     """Read a flight-computer log.
 

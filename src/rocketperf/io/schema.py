@@ -9,12 +9,11 @@ dataclass it feeds (see docs/vehicle-file.md).
 from __future__ import annotations
 
 import difflib
-import math
-import numbers
 from collections.abc import Callable, Iterable, Mapping
 
 from rocketperf.errors import InputError
 from rocketperf.io.units import parse_number, parse_quantity
+from rocketperf.models._checks import finite
 
 __all__ = ["NUMBER", "PATH", "SECTIONS", "STAGE_ONE_OF", "TABLES", "TEXT", "TOP_KEYS",
            "check_keys", "convert", "suggestion"]
@@ -65,11 +64,7 @@ def _text(value: object, where: str) -> str:
 def _number(value: object, where: str) -> float:
     if isinstance(value, str):
         return parse_number(value, where, "value")
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise InputError(f"{where}: expected a number, got {value!r}")
-    if not math.isfinite(value):
-        raise InputError(f"{where}: {value!r} is not finite; expected a finite number")
-    return float(value)
+    return finite(where, value, not_finite="{value!r} is not finite; expected a finite number")
 
 
 #: Converters of the non-quantity kinds; every other kind goes to parse_quantity.

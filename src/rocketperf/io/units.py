@@ -11,11 +11,11 @@ the configuration speaks degrees.
 from __future__ import annotations
 
 import math
-import numbers
 import re
 from dataclasses import dataclass
 
 from rocketperf.errors import InputError
+from rocketperf.models._checks import finite
 
 __all__ = ["UNITS", "Unit", "is_number", "parse_number", "parse_quantity", "units_of"]
 
@@ -166,16 +166,10 @@ def _check_kind(kind: str) -> None:
 
 
 def _from_number(value: object, kind: str, where: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise InputError(
-            f"{where}: {value!r} is not a quantity; expected a number "
-            f"(in {units_of(kind)[0]}) or a string such as "
-            f"'12.5 {units_of(kind)[-1]}'")
-    number = float(value)
-    if not math.isfinite(number):
-        raise InputError(f"{where}: {value!r} is not finite; "
-                         "expected a finite number")
-    return number
+    return finite(where, value,
+                  not_number=f"{{value!r}} is not a quantity; expected a number (in {units_of(kind)[0]}) "
+                             f"or a string such as '12.5 {units_of(kind)[-1]}'",
+                  not_finite="{value!r} is not finite; expected a finite number")
 
 
 def _unit_error(name: str, text: str, kind: str, where: str) -> InputError:

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Optional, Union
 
 import numpy as np
 
@@ -17,7 +16,7 @@ class DragProfile:
 
     mach: np.ndarray
     cd: np.ndarray
-    cd_power_on: Optional[np.ndarray] = None
+    cd_power_on: np.ndarray | None = None
     name: str = "drag profile"
 
     def __post_init__(self) -> None:
@@ -50,7 +49,7 @@ class ConstantCD:
         object.__setattr__(self, "cd", non_negative("cd", self.cd))
 
 
-Aero = Union[DragProfile, ConstantCD]
+Aero = DragProfile | ConstantCD
 
 
 @jit_inline
@@ -62,14 +61,14 @@ def table_cd(mach: float, machs: np.ndarray, cds: np.ndarray, start: int, n: int
     :func:`uniform_step`): the row is then found by division, not by search.
     """
     if mach <= machs[start]:
-        return cds[start]
+        return float(cds[start])
     last = start + n - 1
     if mach >= machs[last]:
-        return cds[last]
+        return float(cds[last])
     if step > 0.0:
         lo = min(start + int((mach - machs[start]) / step), last - 1)
         w = (mach - machs[lo]) / (machs[lo + 1] - machs[lo])
-        return cds[lo] + w * (cds[lo + 1] - cds[lo])
+        return float(cds[lo] + w * (cds[lo + 1] - cds[lo]))
     lo, hi = start, last
     while hi - lo > 1:
         mid = (lo + hi) // 2
@@ -78,7 +77,7 @@ def table_cd(mach: float, machs: np.ndarray, cds: np.ndarray, start: int, n: int
         else:
             hi = mid
     w = (mach - machs[lo]) / (machs[hi] - machs[lo])
-    return cds[lo] + w * (cds[hi] - cds[lo])
+    return float(cds[lo] + w * (cds[hi] - cds[lo]))
 
 
 def uniform_step(mach: np.ndarray) -> float:

@@ -24,8 +24,6 @@ _BASES = (11_000.0, 25_000.0, 47_000.0, 53_000.0, 79_000.0, 90_000.0)
 _LAPSES = (0.0, 3.0e-3, 0.0, -4.5e-3, 0.0, 4.0e-3)
 #: Top of the thesis model [m geopotential]: nothing above 105 km.
 THESIS_TOP = 105_000.0
-#: Top of the 1976 standard's lower atmosphere [m geometric].
-US1976_TOP = 86_000.0
 
 
 def geopotential(z: float, radius: float) -> float:
@@ -54,8 +52,7 @@ def thesis_layers(site_altitude: float, temperature: float, density: float,
     if H0 >= _BASES[0]:
         raise InputError(f"site.altitude: the thesis atmosphere needs a site below 11 km, got {site_altitude:g} m")
     rows = [(H0, temperature, (TROPOPAUSE_TEMPERATURE - temperature) / (_BASES[0] - H0), density)]
-    tops = _BASES[1:] + (THESIS_TOP,)
-    for base, top, lapse in zip(_BASES, tops, _LAPSES):
+    for base, lapse in zip(_BASES, _LAPSES, strict=True):
         Hb, Tb, a, rb = rows[-1]
         T1, r1 = _layer_state(Tb, rb, a, base - Hb, g0)
         rows.append((base, T1, lapse, r1))

@@ -11,14 +11,14 @@ import math
 
 import numpy as np
 
-from rocketperf._jit import jit
+from rocketperf._jit import Array, jit
 
 #: Indices of the array returned by :func:`elements`.
 SMA, ECC, ENERGY, R_PERIGEE, R_APOGEE, PERIOD, ANG_MOM, V_INERTIAL = range(8)
 
 
 @jit
-def elements(r, v, gamma, mu, u_in, u_cross):
+def elements(r: float, v: float, gamma: float, mu: float, u_in: float, u_cross: float) -> Array:
     """Orbital elements of a state.
 
     Parameters

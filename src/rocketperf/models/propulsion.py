@@ -6,7 +6,6 @@ Mass flow is ``T / (Isp g0)`` with ``g0`` the run's standard gravity
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Union
 
 import numpy as np
 
@@ -71,7 +70,7 @@ class ThrustToWeight:
         object.__setattr__(self, "ratio", positive("thrust_to_weight", self.ratio))
 
 
-Propulsion = Union[ThrustCurve, ConstantThrust, ThrustToWeight]
+Propulsion = ThrustCurve | ConstantThrust | ThrustToWeight
 
 
 def curve_burn_time(times: np.ndarray, thrusts: np.ndarray, propellant: float, isp: float,
@@ -103,8 +102,14 @@ def segment_thrust(tau: float, times: np.ndarray, thrusts: np.ndarray, lo: int) 
     """Thrust [N] at ``tau`` [s] after ignition on the curve segment ``lo .. lo + 1``."""
     w = (tau - times[lo]) / (times[lo + 1] - times[lo])
     w = min(1.0, max(0.0, w))
-    return thrusts[lo] + w * (thrusts[lo + 1] - thrusts[lo])
+    return float(thrusts[lo] + w * (thrusts[lo + 1] - thrusts[lo]))
 
 
-__all__ = ["ThrustCurve", "ConstantThrust", "ThrustToWeight", "Propulsion", "curve_burn_time",
-           "segment_thrust"]
+__all__ = [
+    "ConstantThrust",
+    "Propulsion",
+    "ThrustCurve",
+    "ThrustToWeight",
+    "curve_burn_time",
+    "segment_thrust",
+]

@@ -88,9 +88,9 @@ def molecular_weight_ratio(z: float) -> float:
     s = (z - Z_MW) / DZ_MW
     k = int(s)
     if k > n - 2:
-        return MW_RATIO[n - 1]
+        return float(MW_RATIO[n - 1])
     f = s - k
-    return MW_RATIO[k] + f * (MW_RATIO[k + 1] - MW_RATIO[k])
+    return float(MW_RATIO[k] + f * (MW_RATIO[k + 1] - MW_RATIO[k]))
 
 
 @jit

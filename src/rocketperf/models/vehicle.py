@@ -1,13 +1,22 @@
 """Stages stacked into a vehicle, bottom to top, and the masses at each stage."""
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from math import pi
 
+import numpy as np
+
 from rocketperf.errors import InputError
 from rocketperf.models._checks import non_negative, positive
-from rocketperf.models.aero import Aero
-from rocketperf.models.propulsion import Propulsion
+from rocketperf.models.aero import Aero, ConstantCD, DragProfile
+from rocketperf.models.propulsion import (
+    ConstantThrust,
+    Propulsion,
+    ThrustCurve,
+    ThrustToWeight,
+    curve_burn_time,
+)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -81,6 +90,94 @@ class Vehicle:
 
     def burnout_masses(self) -> list[float]:
         """[kg] mass of the stack when each stage has burnt all its propellant."""
-        return [m - s.propellant_mass for m, s in zip(self.ignition_masses(), self.stages)]
+        return [m - s.propellant_mass for m, s in zip(self.ignition_masses(), self.stages, strict=True)]
 
 
+@dataclass(frozen=True, eq=False)
+class StageThrust:
+    """A stage's propulsion as flown: after ``thrust_scale`` and ``burn_time_scale`` (SI).
+
+    Attributes
+    ----------
+    thrust : float  [N] the constant thrust; for a thrust curve, the constant thrust that
+        burns ``burnt`` in ``burn_time`` (the curve's average over the burn)
+    burn_time : float  [s] from ignition to burnout (the propellant is gone, or the curve ends)
+    burnt : float  [kg] propellant burnt by burnout
+    curve_propellant : float  [kg] propellant the whole curve burns at the stage's Isp
+        (``propellant_mass`` for a constant thrust)
+    times, forces : ndarray or None  [s], [N] the thrust curve stretched in time by
+        ``burn_time_scale`` at constant total impulse and scaled by ``thrust_scale``
+        (None for a constant thrust)
+    """
+
+    thrust: float
+    burn_time: float
+    burnt: float
+    curve_propellant: float
+    times: np.ndarray | None = None
+    forces: np.ndarray | None = None
+
+
+def stage_thrust(stage: Stage, m_ignition: float, g0: float) -> StageThrust:
+    """The thrust and burn of ``stage`` igniting at mass ``m_ignition`` [kg] (``g0`` [m/s^2]).
+
+    A thrust-to-weight ratio is taken at the ignition mass (thesis Eq. 3.6).  A thrust
+    curve burns until the propellant is gone or the curve ends, whichever is first.
+    """
+    p, scale, stretch = stage.propulsion, stage.thrust_scale, stage.burn_time_scale
+    c = stage.isp * g0
+    if isinstance(p, ThrustCurve):
+        times, forces = p.times * stretch, p.thrusts * (scale / stretch)
+        tb = curve_burn_time(times, forces, stage.propellant_mass, stage.isp, g0)
+        whole = p.total_impulse * scale / c
+        burnt = min(stage.propellant_mass, whole)
+        return StageThrust(burnt * c / tb if tb > 0.0 else math.inf, tb, burnt, whole, times, forces)
+    if isinstance(p, ConstantThrust):
+        force = p.thrust
+    elif isinstance(p, ThrustToWeight):
+        force = p.ratio * m_ignition * g0  # thesis Eq. 3.6, mass at ignition
+    else:
+        raise TypeError(f"unknown propulsion {p!r}")
+    thrust = force * scale / stretch
+    return StageThrust(thrust, stage.propellant_mass * stage.isp * g0 / thrust, stage.propellant_mass,
+                       stage.propellant_mass)
+
+
+@dataclass(frozen=True, eq=False)
+class StageDrag:
+    """A stage's drag coefficient as flown: after ``cd_scale``.
+
+    Attributes
+    ----------
+    mach : ndarray or None  the rows of a drag table (None for a constant CD)
+    cd_off, cd_on : ndarray or float  CD with the motor off / burning: one per row of
+        ``mach``, or the constant CD
+    """
+
+    mach: np.ndarray | None
+    cd_off: np.ndarray | float
+    cd_on: np.ndarray | float
+
+    def at(self, mach: float, burning: bool) -> float:
+        """CD at ``mach``: a table is read linearly between rows, its ends held (ERRATA drag.m)."""
+        cd = self.cd_on if burning else self.cd_off
+        if self.mach is None:
+            return float(cd)
+        return float(np.interp(mach, self.mach, cd))
+
+    @property
+    def zero(self) -> bool:
+        """Whether the stage has no drag at all (every CD is 0)."""
+        return bool(np.all(np.asarray(self.cd_off) == 0.0) and np.all(np.asarray(self.cd_on) == 0.0))
+
+
+def stage_drag(stage: Stage) -> StageDrag:
+    """The drag coefficient of ``stage`` scaled by its ``cd_scale``."""
+    a = stage.aero
+    if isinstance(a, DragProfile):
+        on = a.cd if a.cd_power_on is None else a.cd_power_on  # set by DragProfile itself
+        return StageDrag(a.mach, a.cd * stage.cd_scale, on * stage.cd_scale)
+    if isinstance(a, ConstantCD):
+        cd = a.cd * stage.cd_scale
+        return StageDrag(None, cd, cd)
+    raise TypeError(f"unknown aerodynamics {a!r}")

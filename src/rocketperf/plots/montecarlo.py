@@ -15,7 +15,7 @@ if TYPE_CHECKING:
 _HISTOGRAMS = {"apogee": "apogee above the site [m]", "impact_downrange": "impact downrange [m]"}
 
 
-def plot_montecarlo(mc: "MonteCarlo", outdir: str | os.PathLike[str]) -> list[Path]:
+def plot_montecarlo(mc: MonteCarlo, outdir: str | os.PathLike[str]) -> list[Path]:
     """Write ``hist_<result>.png`` for apogee and impact downrange, and
     ``apogee_vs_<input>.png`` for each dispersed input (a sensitivity view)."""
     folder = Path(outdir)

@@ -24,7 +24,7 @@ from rocketperf.plots._figure import new_figure, save
 if TYPE_CHECKING:
     from rocketperf.result import Flight
 
-__all__ = ["curved_coordinates", "plot_trajectory_curved", "FILE_NAME"]
+__all__ = ["FILE_NAME", "curved_coordinates", "plot_trajectory_curved"]
 
 FILE_NAME = "trajectory_curved.png"
 #: [rad] longest arc drawn as one straight segment (records of a coast can be far apart).
@@ -65,7 +65,7 @@ def _dense(flight: Flight, ground: float) -> tuple[np.ndarray, np.ndarray]:
     pieces = np.maximum.reduce([np.ones(len(t) - 1), np.ceil(np.abs(np.diff(x)) / ground / _MAX_ARC),
                                 np.ceil(np.abs(np.diff(h)) / _MAX_RISE)]).astype(int)
     fine = np.concatenate([np.linspace(a, b, n, endpoint=False)
-                           for a, b, n in zip(t[:-1], t[1:], pieces)] + [t[-1:]])
+                           for a, b, n in zip(t[:-1], t[1:], pieces, strict=True)] + [t[-1:]])
     return CubicHermiteSpline(t, h, dh)(fine), CubicHermiteSpline(t, x, dx)(fine)
 
 

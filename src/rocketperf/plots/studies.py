@@ -8,14 +8,12 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Union
 
 import numpy as np
 
-from rocketperf.io.flightlog import FlightLog
 from rocketperf.plots._figure import new_figure, save
 from rocketperf.result import Flight
-from rocketperf.studies.compare import Comparison, predicted_altitude
+from rocketperf.studies.compare import Comparison, FlightLog, predicted_altitude
 from rocketperf.studies.converge import Convergence
 
 #: The thesis's five parameters: (Flight attribute, label, scale to the plotted unit, file stem).
@@ -28,7 +26,7 @@ PARAMETERS = (
 )
 
 
-def plot_convergence(conv: Convergence, outdir: Union[str, Path]) -> list[Path]:
+def plot_convergence(conv: Convergence, outdir: str | Path) -> list[Path]:
     """Figs. 5.2-5.6: each of the five parameters against time, one curve per step.
 
     ``conv`` must have been run with ``keep_flights=True``.  Returns the files written
@@ -40,7 +38,7 @@ def plot_convergence(conv: Convergence, outdir: Union[str, Path]) -> list[Path]:
     for attr, label, scale, stem in PARAMETERS:
         fig, ax = new_figure(f"{label.split(' [')[0].capitalize()} with varying step sizes ({conv.method})",
                              (7.0, 4.5))
-        for h, f in zip(conv.steps, conv.flights):
+        for h, f in zip(conv.steps, conv.flights, strict=True):
             ax.plot(f.time, getattr(f, attr) * scale, lw=1.0, label=f"h = {h:g} s")
         ax.set_xlabel("time [s]")
         ax.set_ylabel(label)
@@ -49,7 +47,7 @@ def plot_convergence(conv: Convergence, outdir: Union[str, Path]) -> list[Path]:
     return out
 
 
-def plot_comparison(cmp: Comparison, flight: Flight, log: FlightLog, outdir: Union[str, Path]) -> Path:
+def plot_comparison(cmp: Comparison, flight: Flight, log: FlightLog, outdir: str | Path) -> Path:
     """Fig. 5.7: predicted and measured altitude against time since liftoff, apogees marked.
 
     The prediction is drawn through the same interpolation the comparison uses.

@@ -16,16 +16,14 @@ _EXPORTS = {
     "hand_calculation": "handcalc", "n_stage_estimate": "handcalc",
     "Convergence": "converge", "MethodSummary": "converge", "Row": "converge", "convergence": "converge",
     "limiters": "converge",
-    "Comparison": "compare", "Liftoff": "compare", "compare_log": "compare", "find_liftoff": "compare",
+    "Comparison": "compare", "FlightLog": "compare", "Liftoff": "compare", "compare_log": "compare",
+    "find_liftoff": "compare",
 }
-_IO = {"FlightLog", "read_log"}
 
-__all__ = sorted([*_EXPORTS, *_IO])
+__all__ = sorted(_EXPORTS)
 
 
 def __getattr__(name: str) -> Any:
-    if name in _IO:
-        return getattr(importlib.import_module("rocketperf.io.flightlog"), name)
     if name in _EXPORTS:
         return getattr(importlib.import_module(f"rocketperf.studies.{_EXPORTS[name]}"), name)
     raise AttributeError(f"module 'rocketperf.studies' has no attribute {name!r}")

@@ -34,13 +34,54 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 
 from rocketperf.errors import InputError
-from rocketperf.io.flightlog import FlightLog
 from rocketperf.result import Flight
+
+
+@dataclass(frozen=True, kw_only=True)
+class FlightLog:
+    """A measured altitude history.
+
+    Attributes
+    ----------
+    time : ndarray  [s] as logged (any origin), non-decreasing
+    altitude : ndarray  [m] above the pad (a sea-level log has had the site altitude removed)
+    name : str  where it came from
+    time_column, altitude_column : str  the columns used
+    units : str  the altitude unit of the file ("m" or "ft")
+    reference : str  "pad" or "sea-level", as the file was read
+    skipped : int  rows skipped because a chosen cell was not a finite number
+    """
+
+    time: np.ndarray
+    altitude: np.ndarray
+    name: str = "log"
+    time_column: str = "time"
+    altitude_column: str = "altitude"
+    units: str = "m"
+    reference: str = "pad"
+    skipped: int = 0
+
+    def __post_init__(self) -> None:
+        t = np.asarray(self.time, dtype=np.float64)
+        a = np.asarray(self.altitude, dtype=np.float64)
+        if t.ndim != 1 or t.shape != a.shape or len(t) < 4:
+            raise InputError(f"{self.name}: needs at least 4 (time, altitude) samples of equal count, "
+                             f"got {t.size} and {a.size}")
+        if not (np.all(np.isfinite(t)) and np.all(np.isfinite(a))):
+            raise InputError(f"{self.name}: time and altitude must be finite numbers")
+        back = np.nonzero(np.diff(t) < 0)[0]
+        if len(back):
+            i = int(back[0]) + 1
+            raise InputError(f"{self.name}: time must not decrease; sample {i + 1} ({t[i]:g} s) "
+                             f"follows {t[i - 1]:g} s")
+        object.__setattr__(self, "time", t)
+        object.__setattr__(self, "altitude", a)
+
 
 #: Detection threshold floor [m] and multiple of the noise; band of the pad [noise units].
 MIN_THRESHOLD, THRESHOLD_SIGMAS, PAD_SIGMAS = 10.0, 5.0, 3.0
@@ -101,7 +142,7 @@ def robust_noise(a: np.ndarray) -> float:
     return float(1.4826 * np.median(np.abs(np.diff(a, 3))) / math.sqrt(20.0))
 
 
-def _detect(a: np.ndarray, level: float, theta: float) -> Optional[int]:
+def _detect(a: np.ndarray, level: float, theta: float) -> int | None:
     above = a > level + theta
     n = len(a)
     for i in (int(x) for x in np.nonzero(above)[0]):

@@ -19,18 +19,19 @@ from __future__ import annotations
 
 import math
 import time as _time
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
-from typing import Any, Optional, Sequence
+from typing import Any
 
 import numpy as np
 
 from rocketperf.errors import InputError
 from rocketperf.integrate.tableaux import METHODS
 from rocketperf.models import us1976
-from rocketperf.models.aero import ConstantCD, DragProfile
+from rocketperf.models.aero import DragProfile
 from rocketperf.models.atmosphere import THESIS_TOP, geopotential, thesis_layers
 from rocketperf.models.site import Launch, Planet, Site
-from rocketperf.models.vehicle import Stage, Vehicle
+from rocketperf.models.vehicle import Stage, Vehicle, stage_drag
 from rocketperf.result import Event, Flight
 from rocketperf.settings import Settings
 from rocketperf.simulation import simulate
@@ -50,11 +51,11 @@ class Row:
     ``observed_order``, ``rhs_evaluations``, ``wall_time`` [s]."""
 
     step: float
-    apogee: Optional[float]
-    apogee_time: Optional[float]
+    apogee: float | None
+    apogee_time: float | None
     final: dict[str, float]
-    difference: Optional[float]
-    observed_order: Optional[float]
+    difference: float | None
+    observed_order: float | None
     rhs_evaluations: int
     wall_time: float
 
@@ -72,11 +73,11 @@ class MethodSummary:
 
     method: str
     order: int
-    observed_order: Optional[float]
+    observed_order: float | None
     rhs_evaluations: tuple[int, ...]
     wall_time: tuple[float, ...]
-    errors: tuple[Optional[float], ...]
-    orders: tuple[Optional[float], ...]
+    errors: tuple[float | None, ...]
+    orders: tuple[float | None, ...]
 
     def as_dict(self) -> dict[str, Any]:
         return {"method": self.method, "order": self.order, "observed_order": self.observed_order,
@@ -92,9 +93,9 @@ class Convergence:
     order: int
     steps: tuple[float, ...]
     rows: tuple[Row, ...]
-    observed_order: Optional[float]
+    observed_order: float | None
     methods: tuple[MethodSummary, ...] = ()
-    reference: Optional[dict[str, Any]] = None
+    reference: dict[str, Any] | None = None
     notes: tuple[str, ...] = ()
     flights: tuple[Flight, ...] = field(default=(), repr=False, compare=False)
 
@@ -106,9 +107,9 @@ class Convergence:
                 "notes": list(self.notes)}
 
 
-def observed_orders(steps: Sequence[float], values: Sequence[Optional[float]]) -> list[Optional[float]]:
+def observed_orders(steps: Sequence[float], values: Sequence[float | None]) -> list[float | None]:
     """Observed order at each step from it and the next two finer ones (module docstring)."""
-    out: list[Optional[float]] = []
+    out: list[float | None] = []
     for i in range(len(steps)):
         trio = [values[i + k] for k in range(3)] if i + 2 < len(steps) else []
         if len(trio) < 3 or any(x is None for x in trio):
@@ -126,7 +127,7 @@ def observed_orders(steps: Sequence[float], values: Sequence[Optional[float]]) -
     return out
 
 
-def _solve_order(ratio: float, h0: float, h1: float, h2: float) -> Optional[float]:
+def _solve_order(ratio: float, h0: float, h1: float, h2: float) -> float | None:
     from scipy.optimize import brentq  # lazy: only uneven steps need it
     def g(p: float) -> float:
         return math.log((h0 ** p - h1 ** p) / (h1 ** p - h2 ** p)) - math.log(ratio)
@@ -134,7 +135,7 @@ def _solve_order(ratio: float, h0: float, h1: float, h2: float) -> Optional[floa
     return brentq(g, lo, hi) if g(lo) * g(hi) < 0 else None
 
 
-def summary_order(steps: Sequence[float], values: Sequence[Optional[float]]) -> Optional[float]:
+def summary_order(steps: Sequence[float], values: Sequence[float | None]) -> float | None:
     """Median observed order over triples whose differences exceed the round-off floor."""
     good = []
     for i, p in enumerate(observed_orders(steps, values)):
@@ -147,7 +148,7 @@ def summary_order(steps: Sequence[float], values: Sequence[Optional[float]]) -> 
     return float(np.median(good)) if good else None
 
 
-def _check_steps(steps: Optional[Sequence[float]]) -> tuple[float, ...]:
+def _check_steps(steps: Sequence[float] | None) -> tuple[float, ...]:
     if steps is None:
         return DEFAULT_STEPS
     out = sorted({float(h) for h in steps}, reverse=True)
@@ -194,14 +195,14 @@ class _Case:
         return [self.fly(method, h, record) for h in steps]
 
 
-def _apogee(f: Flight) -> tuple[Optional[float], Optional[float]]:
+def _apogee(f: Flight) -> tuple[float | None, float | None]:
     ap = f.apogee
     return (None, None) if ap is None else (ap.altitude, ap.time)
 
 
-def _differences(values: Sequence[Optional[float]]) -> list[Optional[float]]:
-    out: list[Optional[float]] = []
-    for a, b in zip(values, list(values[1:]) + [None]):
+def _differences(values: Sequence[float | None]) -> list[float | None]:
+    out: list[float | None] = []
+    for a, b in zip(values, [*values[1:], None], strict=True):
         out.append(None if a is None or b is None else a - b)
     return out
 
@@ -212,12 +213,12 @@ def _rows(steps: Sequence[float], runs: Sequence[Run]) -> tuple[Row, ...]:
     return tuple(Row(step=h, apogee=a, apogee_time=ta, final=_final(f.final), difference=d,
                      observed_order=p, rhs_evaluations=f.counts["rhs_evaluations"], wall_time=w)
                  for h, (f, w), (a, ta), d, p in zip(steps, runs, apo, _differences(alts),
-                                                     observed_orders(steps, alts)))
+                                                     observed_orders(steps, alts), strict=True))
 
 
-def convergence(vehicle: Vehicle, site: Optional[Site] = None, launch: Optional[Launch] = None,
-                planet: Optional[Planet] = None, settings: Optional[Settings] = None,
-                method: str = "rk4", steps: Optional[Sequence[float]] = None,
+def convergence(vehicle: Vehicle, site: Site | None = None, launch: Launch | None = None,
+                planet: Planet | None = None, settings: Settings | None = None,
+                method: str = "rk4", steps: Sequence[float] | None = None,
                 all_methods: bool = False, keep_flights: bool = False) -> Convergence:
     """Fly ``vehicle`` at each step with ``method`` (and every fixed method with ``all_methods``).
 
@@ -261,9 +262,9 @@ def _all_methods(case: _Case, hs: Sequence[float],
     return tuple(out), {"method": best, "step": hs[-1], "apogee": ref}
 
 
-def convergence_notes(method: str, observed: Optional[float], summaries: Sequence[MethodSummary],
+def convergence_notes(method: str, observed: float | None, summaries: Sequence[MethodSummary],
                       vehicle: Vehicle, site: Site, planet: Planet, flight: Flight,
-                      alts: Sequence[Optional[float]]) -> list[str]:
+                      alts: Sequence[float | None]) -> list[str]:
     """What the user should know to read the orders: which fall short, and why."""
     low = [(method, METHODS[method].order, observed)]
     low += [(s.method, s.order, s.observed_order) for s in summaries if s.method != method]
@@ -286,16 +287,10 @@ def convergence_notes(method: str, observed: Optional[float], summaries: Sequenc
 
 
 def _no_drag(st: Stage) -> bool:
-    a = st.aero
-    if st.cd_scale == 0.0:
-        return True
-    if isinstance(a, ConstantCD):
-        return a.cd == 0.0
-    on = a.cd if a.cd_power_on is None else a.cd_power_on
-    return bool(np.all(a.cd == 0.0) and np.all(on == 0.0))
+    return stage_drag(st).zero
 
 
-def _layer_bases(site: Site, planet: Planet) -> tuple[list[float], Optional[float]]:
+def _layer_bases(site: Site, planet: Planet) -> tuple[list[float], float | None]:
     """Geopotential layer bases [m] where the air's gradient has a kink, and the top where it jumps."""
     if site.atmosphere == "thesis":
         lay = thesis_layers(site.altitude, site.temperature, site.density, planet.radius, planet.g0)

@@ -30,21 +30,22 @@ stages add up: each burn starts from the speed and altitude the one below left.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
-from typing import Any, Optional, Sequence, Union
+from typing import Any
 
 import numpy as np
 
+from rocketperf._json import json_ready
 from rocketperf.errors import InputError
-from rocketperf.models.aero import ConstantCD, DragProfile
-from rocketperf.models.propulsion import ConstantThrust, ThrustCurve, ThrustToWeight, curve_burn_time
+from rocketperf.models.propulsion import ThrustCurve
 from rocketperf.models.site import Launch, Planet, Site
-from rocketperf.models.vehicle import Stage, Vehicle
+from rocketperf.models.vehicle import Vehicle, stage_drag, stage_thrust
 from rocketperf.result import Flight
 from rocketperf.settings import Settings
 from rocketperf.simulation import simulate
 
-PerStage = Union[float, Sequence[float], None]
+PerStage = float | Sequence[float] | None
 
 
 @dataclass(frozen=True)
@@ -66,11 +67,11 @@ class Estimate:
     """Burnouts and apogee of one way of computing the flight (``apogee`` [m], ``apogee_time`` [s])."""
 
     stages: tuple[StageEstimate, ...]
-    apogee: Optional[float]
-    apogee_time: Optional[float]
+    apogee: float | None
+    apogee_time: float | None
 
     def as_dict(self) -> dict[str, Any]:
-        return {"apogee": _finite(self.apogee), "apogee_time": _finite(self.apogee_time),
+        return {"apogee": json_ready(self.apogee), "apogee_time": json_ready(self.apogee_time),
                 "stages": [s.as_dict() for s in self.stages]}
 
 
@@ -103,8 +104,8 @@ class HandCalc:
     """
 
     stages: tuple[StageEstimate, ...]
-    apogee: Optional[float]
-    apogee_time: Optional[float]
+    apogee: float | None
+    apogee_time: float | None
     drag_free: Estimate
     simulated: Estimate
     speed: tuple[float, ...]
@@ -116,14 +117,10 @@ class HandCalc:
     def as_dict(self) -> dict[str, Any]:
         """JSON form (docs/studies.md): the issue's keys plus the inputs and notes."""
         return {"stages": [s.as_dict() for s in self.stages],
-                "apogee": _finite(self.apogee), "apogee_time": _finite(self.apogee_time),
+                "apogee": json_ready(self.apogee), "apogee_time": json_ready(self.apogee_time),
                 "drag_free": self.drag_free.as_dict(), "simulated": self.simulated.as_dict(),
                 "speed": list(self.speed), "density": list(self.density), "drag": list(self.drag),
                 "gravity": self.gravity, "notes": list(self.notes)}
-
-
-def _finite(x: Optional[float]) -> Optional[float]:
-    return x if x is not None and math.isfinite(x) else None
 
 
 def _coast_to_apogee(t: float, v: float, h: float, decel: float) -> tuple[float, float]:
@@ -169,38 +166,6 @@ def n_stage_estimate(burns: Sequence[Burn], g: float, g0: float) -> Estimate:
     last = burns[-1]
     t_ap, h_ap = _coast_to_apogee(t, v, h, g + last.drag_coast / last.mf)
     return Estimate(tuple(out), h_ap, t_ap)
-
-
-def stage_thrust(stage: Stage, m_ignition: float, g0: float) -> tuple[float, float]:
-    """(constant thrust [N], propellant burnt [kg]) equivalent to a stage's propulsion.
-
-    A thrust curve becomes the constant thrust that burns the same propellant in the same
-    time as the curve does (the curve ends the burn when the propellant runs out or the
-    curve ends, whichever is first, as the simulation does).
-    """
-    p, scale, stretch = stage.propulsion, stage.thrust_scale, stage.burn_time_scale
-    c = stage.isp * g0
-    if isinstance(p, ThrustCurve):
-        times, forces = p.times * stretch, p.thrusts * (scale / stretch)
-        tb = curve_burn_time(times, forces, stage.propellant_mass, stage.isp, g0)
-        burnt = min(stage.propellant_mass, p.total_impulse * scale / c)
-        return burnt * c / tb, burnt
-    if isinstance(p, ConstantThrust):
-        return p.thrust * scale / stretch, stage.propellant_mass
-    if isinstance(p, ThrustToWeight):
-        return p.ratio * m_ignition * g0 * scale / stretch, stage.propellant_mass
-    raise TypeError(f"unknown propulsion {p!r}")
-
-
-def stage_cd(stage: Stage, mach: float, burning: bool) -> float:
-    """Drag coefficient of a stage at ``mach`` (a drag table is read linearly, ends held)."""
-    a = stage.aero
-    if isinstance(a, ConstantCD):
-        return a.cd * stage.cd_scale
-    if isinstance(a, DragProfile):
-        table = a.cd_power_on if burning and a.cd_power_on is not None else a.cd
-        return float(np.interp(mach, a.mach, table)) * stage.cd_scale
-    raise TypeError(f"unknown aerodynamics {a!r}")
 
 
 def site_gravity(site: Site, planet: Planet) -> float:
@@ -268,7 +233,7 @@ def _notes(vehicle: Vehicle, launch: Launch, thrusts: list[float], drags: list[f
 
 
 def _q_note(speeds: Sequence[float], rhos: Sequence[float], q_sim: float) -> list[str]:
-    q = [0.5 * r * v * v for v, r in zip(speeds, rhos)]
+    q = [0.5 * r * v * v for v, r in zip(speeds, rhos, strict=True)]
     if q_sim <= 0 or max(abs(x / q_sim - 1) for x in q) < 0.1:
         return []
     return [f"the drag uses rho v^2 / 2 = {', '.join(f'{x:.4g}' for x in q)} Pa; the simulated flight's "
@@ -276,8 +241,8 @@ def _q_note(speeds: Sequence[float], rhos: Sequence[float], q_sim: float) -> lis
             f"of averages differs from the average drag; --speed and --density set them)"]
 
 
-def hand_calculation(vehicle: Vehicle, site: Optional[Site] = None, launch: Optional[Launch] = None,
-                     planet: Optional[Planet] = None, settings: Optional[Settings] = None,
+def hand_calculation(vehicle: Vehicle, site: Site | None = None, launch: Launch | None = None,
+                     planet: Planet | None = None, settings: Settings | None = None,
                      speed: PerStage = None, density: PerStage = None) -> HandCalc:
     """Closed-form estimates of ``vehicle`` beside its simulation (thesis Table 2).
 
@@ -307,11 +272,12 @@ def hand_calculation(vehicle: Vehicle, site: Optional[Site] = None, launch: Opti
     m_ign, m_bo = vehicle.ignition_masses(), []
     burns, free, thrusts, drags = [], [], [], []
     for i, st in enumerate(vehicle.stages):
-        thrust, burnt = stage_thrust(st, m_ign[i], g0)
-        m_bo.append(m_ign[i] - burnt)
+        th, cd = stage_thrust(st, m_ign[i], g0), stage_drag(st)
+        thrust = th.thrust  # a thrust curve: the constant thrust that burns the same in the same time
+        m_bo.append(m_ign[i] - th.burnt)
         mach = mach_sim * speeds[i] / v_sim if v_sim > 0 else 0.0
         q_area = 0.5 * rhos[i] * speeds[i] ** 2 * st.area
-        d_burn, d_coast = q_area * stage_cd(st, mach, True), q_area * stage_cd(st, mach, False)
+        d_burn, d_coast = q_area * cd.at(mach, True), q_area * cd.at(mach, False)
         delay = st.ignition_delay if i > 0 else 0.0
         burns.append(Burn(m_ign[i], m_bo[i], thrust, st.isp, delay, d_burn, d_coast))
         free.append(Burn(m_ign[i], m_bo[i], thrust, st.isp, delay))

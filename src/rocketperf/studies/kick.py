@@ -28,7 +28,6 @@ import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Optional
 
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
@@ -40,7 +39,7 @@ from rocketperf.result import Flight, Orbit
 from rocketperf.settings import Settings
 from rocketperf.simulation import simulate
 
-__all__ = ["KickResult", "NoSolution", "solve_pitchover", "SCAN_STEP", "XTOL"]
+__all__ = ["SCAN_STEP", "XTOL", "KickResult", "NoSolution", "solve_pitchover"]
 
 #: [deg] spacing of the coarse scan.
 SCAN_STEP = 0.25
@@ -61,8 +60,8 @@ class NoSolution(InputError):
     bounds : (float, float)  [deg] the range searched
     """
 
-    def __init__(self, message: str, *, quantity: str, target: float, best: Optional[float],
-                 best_pitchover: Optional[float], bounds: tuple[float, float]) -> None:
+    def __init__(self, message: str, *, quantity: str, target: float, best: float | None,
+                 best_pitchover: float | None, bounds: tuple[float, float]) -> None:
         super().__init__(message)
         self.quantity = quantity
         self.target = target
@@ -99,20 +98,20 @@ class _Goal:
 
     quantity: str
     target: float
-    measure: Callable[[Flight, int], Optional[float]]
+    measure: Callable[[Flight, int], float | None]
     show: Callable[[float], str]
 
 
-def _perigee(flight: Flight, n_stages: int) -> Optional[float]:
+def _perigee(flight: Flight, n_stages: int) -> float | None:
     return None if flight.orbit is None else flight.orbit.perigee_altitude
 
 
-def _cutoff_angle(flight: Flight, n_stages: int) -> Optional[float]:
+def _cutoff_angle(flight: Flight, n_stages: int) -> float | None:
     cut = flight.find("burnout", n_stages)
     return math.degrees(cut[0].flight_path_angle) if cut else None
 
 
-def _goal(target_perigee: Optional[float], target_angle: Optional[float]) -> _Goal:
+def _goal(target_perigee: float | None, target_angle: float | None) -> _Goal:
     if target_perigee is not None and target_angle is None:
         value = float(target_perigee)
         if not math.isfinite(value):
@@ -127,7 +126,7 @@ def _goal(target_perigee: Optional[float], target_angle: Optional[float]) -> _Go
     raise InputError("kick: give exactly one of target_perigee [m] and target_angle [deg]")
 
 
-def _bounds(bounds: Optional[tuple[float, float]], launch: Launch) -> tuple[float, float]:
+def _bounds(bounds: tuple[float, float] | None, launch: Launch) -> tuple[float, float]:
     lo, hi = (0.0, launch.elevation) if bounds is None else map(float, bounds)
     if not (0.0 <= lo < hi <= launch.elevation):
         raise InputError(f"kick: bounds must satisfy 0 <= low < high <= launch.elevation "
@@ -147,9 +146,9 @@ class _Objective:
         self.n_stages = len(vehicle.stages)
         # the kick must stay below the elevation (Launch rejects kick >= elevation > 0)
         self.top = math.nextafter(launch.elevation, 0.0)
-        self.seen: dict[float, Optional[float]] = {}
+        self.seen: dict[float, float | None] = {}
 
-    def __call__(self, kick: float) -> Optional[float]:
+    def __call__(self, kick: float) -> float | None:
         kick = min(float(kick), self.top)
         if kick not in self.seen:
             vehicle, site, planet = self.args
@@ -166,7 +165,7 @@ class _Objective:
             raise RuntimeError(f"kick {kick:g} deg: the flight did not reach final cutoff")
         return f
 
-    def best(self) -> tuple[Optional[float], Optional[float]]:
+    def best(self) -> tuple[float | None, float | None]:
         """(kick, achieved value) closest to the target, or (None, None)."""
         valued = [(abs(f), k, f) for k, f in self.seen.items() if f is not None]
         if not valued:
@@ -175,7 +174,7 @@ class _Objective:
         return k, f + self.goal.target
 
 
-def _brackets(grid: np.ndarray, vals: list[Optional[float]]) -> list[tuple[float, float]]:
+def _brackets(grid: np.ndarray, vals: list[float | None]) -> list[tuple[float, float]]:
     """Neighbouring scan points, both with values, between which the sign changes."""
     out = []
     for i in range(len(grid) - 1):
@@ -191,7 +190,7 @@ def _brackets(grid: np.ndarray, vals: list[Optional[float]]) -> list[tuple[float
     return out
 
 
-def _refine(obj: _Objective, grid: np.ndarray, vals: list[Optional[float]]) -> list[tuple[float, float]]:
+def _refine(obj: _Objective, grid: np.ndarray, vals: list[float | None]) -> list[tuple[float, float]]:
     """Look between the scan points around the closest one for a sign change."""
     valued = [(i, f) for i, f in enumerate(vals) if f is not None]
     if not valued:
@@ -228,10 +227,10 @@ def _no_solution(obj: _Objective, goal: _Goal, lo: float, hi: float) -> NoSoluti
                       bounds=(lo, hi))
 
 
-def solve_pitchover(vehicle: Vehicle, site: Optional[Site] = None, launch: Optional[Launch] = None,
-                    planet: Optional[Planet] = None, settings: Optional[Settings] = None, *,
-                    target_perigee: Optional[float] = None, target_angle: Optional[float] = None,
-                    bounds: Optional[tuple[float, float]] = None, scan_step: float = SCAN_STEP,
+def solve_pitchover(vehicle: Vehicle, site: Site | None = None, launch: Launch | None = None,
+                    planet: Planet | None = None, settings: Settings | None = None, *,
+                    target_perigee: float | None = None, target_angle: float | None = None,
+                    bounds: tuple[float, float] | None = None, scan_step: float = SCAN_STEP,
                     xtol: float = XTOL) -> KickResult:
     """Find the pitchover (kick at ``launch.turn_altitude``) that meets one target.
 
@@ -262,7 +261,7 @@ def solve_pitchover(vehicle: Vehicle, site: Optional[Site] = None, launch: Optio
     if not (scan_step > 0.0 and math.isfinite(scan_step)):
         raise InputError(f"kick: scan_step must be > 0 deg, got {scan_step!r}")
     obj = _Objective(vehicle, site, launch, planet, settings, goal)
-    grid = np.linspace(lo, hi, max(2, int(math.ceil((hi - lo) / scan_step)) + 1))
+    grid = np.linspace(lo, hi, max(2, math.ceil((hi - lo) / scan_step) + 1))
     vals = [obj(k) for k in grid]
     brackets = _brackets(grid, vals) or _refine(obj, grid, vals)
     if not brackets:

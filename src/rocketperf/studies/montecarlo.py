@@ -8,24 +8,26 @@ summary (no time series), so memory grows by a few numbers a flight.
 from __future__ import annotations
 
 import difflib
-import math
+import multiprocessing as mp
 import os
 import time
+from collections.abc import Callable, Iterable, Iterator, Mapping
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, replace
-from typing import Any, Callable, Iterable, Mapping, Optional
+from multiprocessing.context import BaseContext
+from typing import Any
 
 import numpy as np
 
-from rocketperf import dynamics as d
 from rocketperf.constants import R_AIR
 from rocketperf.errors import InputError
 from rocketperf.flight import APOGEE, BURNOUT, IMPACT, NO_LIFTOFF, OK, STEP_LIMIT
-from rocketperf.models.orbit import R_PERIGEE, elements
+from rocketperf.models._checks import finite
 from rocketperf.models.site import Launch, Planet, Site
 from rocketperf.models.vehicle import Vehicle
 from rocketperf.pack import pack
 from rocketperf.settings import Settings
-from rocketperf.simulation import run_packed
+from rocketperf.simulation import cutoff_orbit, run_packed
 
 STAGE_KEYS = ("structure_mass", "propellant_mass", "payload_mass", "isp", "ignition_delay",
               "thrust_scale", "burn_time_scale", "cd_scale")
@@ -59,9 +61,8 @@ def _known_names(n_stages: int) -> list[str]:
 
 
 def _number(where: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise InputError(f"{where}: expected a finite number, got {value!r}")
-    return float(value)
+    wrong = "expected a finite number, got {value!r}"
+    return finite(where, value, not_number=wrong, not_finite=wrong)
 
 
 def parse_dispersions(table: Mapping[str, Any], n_stages: int, where: str) -> list[Dispersion]:
@@ -117,7 +118,7 @@ class Base:
             return self.site.density * R_AIR * self.site.temperature
         return float(getattr(self.launch if part == "launch" else self.site, key))
 
-    def with_values(self, values: Mapping[str, float]) -> "Base":
+    def with_values(self, values: Mapping[str, float]) -> Base:
         per_stage: dict[int, dict[str, Any]] = {}
         site: dict[str, Any] = {}
         launch: dict[str, Any] = {}
@@ -140,7 +141,7 @@ class Base:
                     self.planet, self.settings)
 
 
-def sample(base: Base, dispersions: Iterable[Dispersion], n: int, seed: Optional[int]) -> dict[str, np.ndarray]:
+def sample(base: Base, dispersions: Iterable[Dispersion], n: int, seed: int | None) -> dict[str, np.ndarray]:
     """``{name: n samples}``, drawn in the order of ``dispersions``."""
     rng = np.random.default_rng(seed)
     return {dp.name: dp.draw(rng, base.nominal(dp.name), n) for dp in dispersions}
@@ -163,16 +164,35 @@ def fly_one(base: Base) -> tuple[np.ndarray, str]:
         row[5] = imp[0, 7]
     cut = E[(E[:, 0] == BURNOUT) & (E[:, 1] == len(base.vehicle.stages))]  # final cutoff
     if len(cut) and base.planet.mu > 0:
-        r = pk.P[d.P_RADIUS] + pk.P[d.P_SITE_ALT] + cut[0, 6]
-        el = elements(r, cut[0, 4], cut[0, 5], pk.P[d.P_MU], pk.P[d.P_VROT_IN] * r, pk.P[d.P_VROT_CROSS] * r)
-        row[6] = el[R_PERIGEE] - base.planet.radius
+        row[6] = cutoff_orbit(pk.P, cut[0, 6], cut[0, 4], cut[0, 5]).perigee_altitude
     if status == STEP_LIMIT:
         return row, "step limit reached"
     return row, "" if status == OK else "adaptive step size underflow"
 
 
-# Work shared with forked workers (set before the pool starts; read-only in workers).
+# The study being flown: set in this process for one job, in each worker process by
+# _start_worker (from the pool's initializer); read-only while the chunks are flown.
 _JOB: dict[str, Any] = {}
+
+
+def _start_worker(base: Base, samples: dict[str, np.ndarray]) -> None:
+    """Initializer of a worker process: the study whose chunks it flies."""
+    _JOB.update(base=base, samples=samples)
+
+
+def worker_context() -> BaseContext:
+    """How the worker processes start: "forkserver" where the platform has it, else "spawn".
+
+    Not "fork": a fork of a process that runs threads (numba's, a GUI's, the caller's) can
+    deadlock, and macOS and Windows have no safe fork.  A worker gets the study from the
+    pool's initializer (pickled), and the compiled core from numba's cache on disk; the
+    fork server imports this module once, so its workers start with it imported.
+    """
+    if "forkserver" in mp.get_all_start_methods():
+        ctx = mp.get_context("forkserver")
+        ctx.set_forkserver_preload(["__main__", __name__])  # takes effect when the server starts
+        return ctx
+    return mp.get_context("spawn")
 
 
 def _run_chunk(bounds: tuple[int, int]) -> tuple[int, np.ndarray, list[str]]:
@@ -193,7 +213,7 @@ class MonteCarlo:
     """A finished study: the inputs and results of every flight, and the timing."""
 
     n: int
-    seed: Optional[int]
+    seed: int | None
     jobs: int
     wall_time: float
     inputs: dict[str, np.ndarray]
@@ -210,9 +230,9 @@ class MonteCarlo:
                 out[why] = out.get(why, 0) + 1
         return out
 
-    def statistics(self) -> dict[str, Optional[dict[str, float]]]:
+    def statistics(self) -> dict[str, dict[str, float] | None]:
         ok = np.array([not w for w in self.failures], dtype=bool)
-        out: dict[str, Optional[dict[str, float]]] = {}
+        out: dict[str, dict[str, float] | None] = {}
         for j, name in enumerate(RESULTS):
             x = self.results[ok, j]
             x = x[np.isfinite(x)]
@@ -221,7 +241,7 @@ class MonteCarlo:
                 continue
             s = {"mean": float(x.mean()), "std": float(x.std(ddof=1)) if len(x) > 1 else 0.0,
                  "min": float(x.min()), "max": float(x.max())}
-            s.update({f"p{p}": float(v) for p, v in zip(PERCENTILES, np.percentile(x, PERCENTILES))})
+            s.update({f"p{p}": float(v) for p, v in zip(PERCENTILES, np.percentile(x, PERCENTILES), strict=True)})
             out[name] = s
         return out
 
@@ -232,9 +252,9 @@ class MonteCarlo:
                 "failed": sum(self.failed().values()), "failures": self.failed()}
 
 
-def run_montecarlo(base: Base, dispersions: list[Dispersion], n: int, seed: Optional[int] = None,
-                   jobs: Optional[int] = None,
-                   progress: Optional[Callable[[int, int], None]] = None) -> MonteCarlo:
+def run_montecarlo(base: Base, dispersions: list[Dispersion], n: int, seed: int | None = None,
+                   jobs: int | None = None,
+                   progress: Callable[[int, int], None] | None = None) -> MonteCarlo:
     """Fly ``n`` dispersed flights on ``jobs`` processes (default: all cores)."""
     if n < 1:
         raise InputError(f"-n: the number of flights must be >= 1, got {n}")
@@ -246,27 +266,33 @@ def run_montecarlo(base: Base, dispersions: list[Dispersion], n: int, seed: Opti
     failures = [""] * n
     size = max(1, min(500, n // (8 * jobs) or 1))
     chunks = [(lo, min(n, lo + size)) for lo in range(0, n, size)]
-    _JOB.update(base=base, samples=samples)
-    try:
-        done = 0
-        for lo, rows, why in _map(chunks, jobs):
-            results[lo:lo + len(rows)] = rows
-            failures[lo:lo + len(rows)] = why
-            done += len(rows)
-            if progress:
-                progress(done, n)
-    finally:
-        _JOB.clear()
+    done = 0
+    for lo, rows, why in _map(chunks, jobs, base, samples):
+        results[lo:lo + len(rows)] = rows
+        failures[lo:lo + len(rows)] = why
+        done += len(rows)
+        if progress:
+            progress(done, n)
     return MonteCarlo(n=n, seed=seed, jobs=jobs, wall_time=time.perf_counter() - t0, inputs=samples,
                       results=results, failures=tuple(failures))
 
 
-def _map(chunks: list[tuple[int, int]], jobs: int):
+def _map(chunks: list[tuple[int, int]], jobs: int, base: Base,
+         samples: dict[str, np.ndarray]) -> Iterator[tuple[int, np.ndarray, list[str]]]:
+    """The chunks flown, in this process (one job) or on ``jobs`` workers, as they finish."""
     if jobs == 1:
-        yield from map(_run_chunk, chunks)
+        _start_worker(base, samples)
+        try:
+            yield from map(_run_chunk, chunks)
+        finally:
+            _JOB.clear()
         return
-    import multiprocessing as mp
-
-    ctx = mp.get_context("fork")  # workers inherit the compiled core and the samples
-    with ctx.Pool(jobs) as pool:
-        yield from pool.imap_unordered(_run_chunk, chunks)
+    with ProcessPoolExecutor(jobs, mp_context=worker_context(), initializer=_start_worker,
+                             initargs=(base, samples)) as pool:
+        futures = [pool.submit(_run_chunk, c) for c in chunks]
+        try:
+            for done in as_completed(futures):
+                yield done.result()
+        finally:  # stopped early (an error, an interrupt): drop the chunks not started
+            for f in futures:
+                f.cancel()

@@ -1,41 +1,46 @@
-"""``rocketperf montecarlo``: dispersion study from the command line (thin glue)."""
+"""``rocketperf montecarlo``: N flights with dispersed inputs, statistics of the results."""
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 import tomllib
 from pathlib import Path
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
+from rocketperf.cli._common import (
+    Command,
+    check_output_dir,
+    check_output_file,
+    emit,
+    emit_json,
+    json_parent,
+    load_run,
+    plot_parent,
+    positive_int,
+    simulation_parent,
+    vehicle_parent,
+    write_atomic,
+)
 from rocketperf.errors import InputError
-from rocketperf.studies.montecarlo import (PERCENTILES, RESULTS, Base, MonteCarlo, parse_dispersions,
-                                           run_montecarlo)
+from rocketperf.io.config import RunConfig
+from rocketperf.report import montecarlo_csv, montecarlo_table
 
-_LABELS = {"apogee": "apogee [m]", "apogee_time": "time of apogee [s]", "max_speed": "max speed [m/s]",
-           "max_mach": "max Mach", "max_dynamic_pressure": "max dyn. pressure [Pa]",
-           "impact_downrange": "impact downrange [m]", "perigee_altitude": "orbit perigee [m]"}
+if TYPE_CHECKING:
+    from rocketperf.studies.montecarlo import Dispersion
 
 
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    from rocketperf.cli import add_simulation_options, add_vehicle_argument, positive_int
-
-    add_vehicle_argument(parser)
+def _arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("-n", type=positive_int, default=1000, metavar="N", help="number of flights (default 1000)")
     parser.add_argument("--dispersions", type=Path, metavar="FILE",
                         help="TOML file of dispersions (default: the vehicle file's [dispersions])")
     parser.add_argument("--seed", type=int, help="random seed: the same seed gives the same flights")
     parser.add_argument("--jobs", type=positive_int, help="worker processes (default: all cores)")
-    parser.add_argument("--json", action="store_true", help="print only the JSON summary")
     parser.add_argument("--csv", type=Path, metavar="PATH", help="one row per flight: inputs and results")
-    parser.add_argument("--plot", type=Path, metavar="DIR", help="histograms and sensitivity plots (PNG)")
-    add_simulation_options(parser)
 
 
-def _dispersions(args: argparse.Namespace, cfg: Any) -> list:
+def _dispersions(args: argparse.Namespace, cfg: RunConfig) -> list[Dispersion]:
+    from rocketperf.studies.montecarlo import parse_dispersions
     if args.dispersions is None:
         table, where = cfg.dispersions, str(cfg.source_path.name)
         if not table:
@@ -74,33 +79,9 @@ class _Progress:
         sys.stderr.flush()
 
 
-def _table(mc: MonteCarlo) -> list[str]:
-    stats = mc.statistics()
-    columns = ["mean", "std", "min"] + [f"p{p}" for p in PERCENTILES] + ["max"]
-    lines = [f"{'':<24}" + "".join(f"{c:>12}" for c in columns)]
-    for name in RESULTS:
-        s = stats[name]
-        if s is not None:
-            lines.append(f"{_LABELS[name]:<24}" + "".join(f" {s[c]:>11.6g}" for c in columns))
-    return lines
-
-
-def _csv(mc: MonteCarlo) -> str:
-    names = list(mc.inputs)
-    lines = [",".join(["flight"] + names + list(RESULTS) + ["failure"])]
-    for i in range(mc.n):
-        cells = [str(i)] + [repr(float(mc.inputs[k][i])) for k in names]
-        cells += ["" if not np.isfinite(x) else repr(float(x)) for x in mc.results[i]]
-        cells.append('"' + mc.failures[i].replace('"', "'") + '"' if mc.failures[i] else "")
-        lines.append(",".join(cells))
-    return "\n".join(lines) + "\n"
-
-
-def run(args: argparse.Namespace, load: Callable[[argparse.Namespace], Any]) -> int:
-    """Monte Carlo dispersion: N flights with dispersed inputs, statistics of the results."""
-    from rocketperf.cli import check_output_dir, check_output_file, json_ready, write_atomic
-
-    cfg = load(args)
+def study(args: argparse.Namespace, cfg: RunConfig) -> int:
+    """The Monte Carlo study of ``cfg`` with the options of ``args``; prints it."""
+    from rocketperf.studies.montecarlo import PERCENTILES, RESULTS, Base, run_montecarlo
     dispersions = _dispersions(args, cfg)
     if args.csv is not None:
         check_output_file(args.csv, "--csv")
@@ -109,23 +90,30 @@ def run(args: argparse.Namespace, load: Callable[[argparse.Namespace], Any]) -> 
     base = Base(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, cfg.settings)
     mc = run_montecarlo(base, dispersions, args.n, seed=args.seed, jobs=args.jobs,
                         progress=_Progress(not args.json))
-    summary = {"name": cfg.vehicle.name, **mc.as_dict()}
     if args.csv is not None:
-        write_atomic(args.csv, _csv(mc))
+        write_atomic(args.csv, montecarlo_csv(mc, RESULTS))
     if args.plot is not None:
         from rocketperf.plots import plot_montecarlo
-
         plot_montecarlo(mc, args.plot)
     if args.json:
-        print(json.dumps(json_ready(summary), indent=2))
+        summary: dict[str, Any] = {"name": cfg.vehicle.name, **mc.as_dict()}
+        emit_json(summary)
         return 0
-    print(f"{cfg.vehicle.name}: {mc.n} flights in {mc.wall_time:.2f} s "
-          f"({mc.n / mc.wall_time:,.0f} flights/s, {mc.jobs} jobs, seed {mc.seed})")
-    print("dispersed: " + ", ".join(d.name for d in dispersions))
-    print("\n".join(_table(mc)))
     failed = mc.failed()
-    print(f"failed: {sum(failed.values())}" + "".join(f"\n  {k}: {v}" for k, v in failed.items()))
+    emit("\n".join([f"{cfg.vehicle.name}: {mc.n} flights in {mc.wall_time:.2f} s "
+                    f"({mc.n / mc.wall_time:,.0f} flights/s, {mc.jobs} jobs, seed {mc.seed})",
+                    "dispersed: " + ", ".join(d.name for d in dispersions),
+                    montecarlo_table(mc, PERCENTILES),
+                    f"failed: {sum(failed.values())}" + "".join(f"\n  {k}: {v}" for k, v in failed.items())]))
     return 0
 
 
-COMMANDS = {"montecarlo": (add_arguments, run)}
+def run(args: argparse.Namespace) -> int:
+    return study(args, load_run(args))
+
+
+COMMAND = Command("montecarlo", "Monte Carlo dispersion: N flights with dispersed inputs, statistics "
+                                "of the results", run,
+                  parents=(vehicle_parent(), simulation_parent, json_parent("summary"),
+                           plot_parent("histograms and sensitivity plots (PNG)")),
+                  arguments=_arguments)

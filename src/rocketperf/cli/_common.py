@@ -1,0 +1,209 @@
+"""What the commands share: option sets (argparse ``parents=``), loading, output checks, printing.
+
+Each command module defines one :class:`Command`; :mod:`rocketperf.cli` builds the parser from
+them.  A command's ``run(args)`` returns the exit status; errors of the input
+(:class:`~rocketperf.errors.InputError`), of the run (:class:`~rocketperf.FlightError`) and of the
+file system (:class:`OSError`) are left to :func:`rocketperf.cli.main`, which prints one line and
+returns :data:`EXIT_ERROR`.  Nothing here imports the studies, scipy or matplotlib.
+"""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import math
+import os
+import secrets
+import sys
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from rocketperf._json import json_ready
+from rocketperf.errors import InputError
+from rocketperf.integrate.tableaux import METHODS
+from rocketperf.io.config import RunConfig, load_vehicle
+from rocketperf.result import Flight
+from rocketperf.settings import UNTIL_CHOICES, Settings
+from rocketperf.simulation import FlightError, simulate
+
+__all__ = ["EXIT_ERROR", "Command", "check_output_dir", "check_output_file", "emit_json", "fly_run",
+           "json_parent", "load_run", "non_negative", "positive", "positive_int", "simulation_parent",
+           "vehicle_parent", "warn", "write_atomic"]
+
+#: Exit status of a bad input, a failed run or a file-system error.
+EXIT_ERROR = 2
+#: The vehicle of a command that is given none.
+DEFAULT_VEHICLE = "rrc-2018"
+
+
+@dataclass(frozen=True)
+class Command:
+    """One sub-command: its name, one-line help, option sets and ``run(args) -> exit status``."""
+
+    name: str
+    help: str
+    run: Callable[[argparse.Namespace], int]
+    parents: tuple[Callable[[], argparse.ArgumentParser], ...] = ()
+    arguments: Callable[[argparse.ArgumentParser], None] | None = None
+
+
+# --------------------------------------------------------------------------- argparse types
+
+def _number(low: float, low_ok: bool) -> Callable[[str], float]:
+    """An argparse type: a finite float above ``low`` (or equal when ``low_ok``)."""
+    relation = ">=" if low_ok else ">"
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+        if not math.isfinite(value) or value < low or (value == low and not low_ok):
+            raise argparse.ArgumentTypeError(f"must be a finite number {relation} {low:g}, got {text!r}")
+        return value
+
+    return parse
+
+
+positive = _number(0.0, low_ok=False)
+non_negative = _number(0.0, low_ok=True)
+
+
+def positive_int(text: str) -> int:
+    """An argparse type: a whole number >= 1."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {text!r}")
+    return value
+
+
+# --------------------------------------------------------------------------- option sets
+
+def vehicle_parent(default: str = DEFAULT_VEHICLE) -> Callable[[], argparse.ArgumentParser]:
+    """The positional ``VEHICLE`` (a TOML file or a preset name), defaulting to ``default``."""
+    def parent() -> argparse.ArgumentParser:
+        parser = argparse.ArgumentParser(add_help=False)
+        parser.add_argument("vehicle", nargs="?", default=default, metavar="VEHICLE",
+                            help=f"vehicle TOML file or bundled preset name (default {default}; "
+                                 f"see 'rocketperf presets')")
+        return parser
+
+    return parent
+
+
+def simulation_parent() -> argparse.ArgumentParser:
+    """Options that override the vehicle file's [simulation] table."""
+    parser = argparse.ArgumentParser(add_help=False)
+    group = parser.add_argument_group("simulation (override the vehicle file's [simulation])")
+    group.add_argument("--method", type=str.lower, choices=list(METHODS),
+                       help="integration method (default dop853)")
+    group.add_argument("--step", type=positive, metavar="S",
+                       help="[s] step of the fixed-step methods, first trial step of the adaptive ones")
+    group.add_argument("--rtol", type=positive, help="relative tolerance of the adaptive methods")
+    group.add_argument("--atol", type=positive, help="absolute tolerance of the adaptive methods")
+    group.add_argument("--max-time", type=positive, metavar="S", dest="max_time",
+                       help="[s] stop the run here at the latest (default 8000)")
+    group.add_argument("--until", choices=UNTIL_CHOICES, help="end the run at this event (default impact)")
+    group.add_argument("--min-perigee", type=non_negative, metavar="M", dest="min_perigee",
+                       help="[m] perigee above sea level to count as in orbit (default 100000)")
+    group.add_argument("--max-step", type=positive, metavar="S", dest="max_step",
+                       help="[s] largest adaptive step (default: none; fly uses 0.1 s with "
+                            "--csv/--plot for a fine time series)")
+    return parser
+
+
+def json_parent(what: str = "result") -> Callable[[], argparse.ArgumentParser]:
+    """``--json``: print only the JSON form of ``what`` on stdout."""
+    def parent() -> argparse.ArgumentParser:
+        parser = argparse.ArgumentParser(add_help=False)
+        parser.add_argument("--json", action="store_true", help=f"print only the JSON {what} on stdout")
+        return parser
+
+    return parent
+
+
+def plot_parent(what: str = "PNG figures") -> Callable[[], argparse.ArgumentParser]:
+    """``--plot DIR``: write ``what`` into DIR (created if missing)."""
+    def parent() -> argparse.ArgumentParser:
+        parser = argparse.ArgumentParser(add_help=False)
+        parser.add_argument("--plot", type=Path, metavar="DIR", help=f"write {what} into DIR")
+        return parser
+
+    return parent
+
+
+# --------------------------------------------------------------------------- loading and flying
+
+#: Fields of :class:`Settings` that a simulation option of the same name overrides.
+_SETTINGS_OPTIONS = tuple(f.name for f in dataclasses.fields(Settings)
+                          if f.name in vars(simulation_parent().parse_args([])))
+
+
+def load_run(args: argparse.Namespace) -> RunConfig:
+    """The vehicle of ``args.vehicle`` with the simulation options of ``args`` applied."""
+    cfg = load_vehicle(args.vehicle)
+    given = {k: getattr(args, k) for k in _SETTINGS_OPTIONS if getattr(args, k, None) is not None}
+    if not given:
+        return cfg
+    try:
+        settings = dataclasses.replace(cfg.settings, **given)
+    except InputError as err:
+        raise InputError(f"command line: {err}") from err
+    return dataclasses.replace(cfg, settings=settings)
+
+
+def fly_run(cfg: RunConfig) -> Flight:
+    """Simulate ``cfg``; an error of the run names the vehicle file."""
+    try:
+        return simulate(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, cfg.settings)
+    except (InputError, FlightError) as err:
+        raise type(err)(f"{cfg.label}: {err}") from err
+
+
+# --------------------------------------------------------------------------- outputs
+
+def check_output_file(path: Path, option: str) -> None:
+    """InputError unless ``path`` can be written: its folder exists and it is not a folder."""
+    if path.is_dir():
+        raise InputError(f"{option} {path}: is a directory; give a file name")
+    if not path.parent.is_dir():
+        raise InputError(f"{option} {path}: the directory {path.parent} does not exist")
+
+
+def check_output_dir(path: Path, option: str) -> None:
+    """InputError when ``path`` exists and is not a folder."""
+    if path.exists() and not path.is_dir():
+        raise InputError(f"{option} {path}: exists and is not a directory")
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Write ``text`` to a temporary file beside ``path``, then rename it to ``path``."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
+    try:
+        with open(tmp, "x", encoding="utf-8", newline="") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def warn(warnings: Sequence[str]) -> None:
+    """Print each warning on stderr."""
+    for w in warnings:
+        print(f"rocketperf: warning: {w}", file=sys.stderr)
+
+
+def emit(text: str) -> None:
+    """Print ``text`` on stdout (one newline at its end)."""
+    sys.stdout.write(text if text.endswith("\n") else text + "\n")
+
+
+def emit_json(obj: Any) -> None:
+    """Print ``obj`` as strict JSON (non-finite numbers as null) on stdout."""
+    emit(json.dumps(json_ready(obj), indent=2, allow_nan=False))

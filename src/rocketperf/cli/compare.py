@@ -1,0 +1,62 @@
+"""``rocketperf compare``: the simulation against a flight-computer log."""
+from __future__ import annotations
+
+import argparse
+
+from rocketperf.cli._common import (
+    Command,
+    check_output_dir,
+    emit,
+    emit_json,
+    fly_run,
+    json_parent,
+    load_run,
+    plot_parent,
+    simulation_parent,
+    vehicle_parent,
+    warn,
+)
+from rocketperf.io.config import RunConfig
+from rocketperf.io.flightlog import LOG_REFERENCES, LOG_UNITS, read_log
+from rocketperf.report import compare_table
+
+
+def _arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("log", metavar="LOG", help="flight-computer log: CSV or whitespace text")
+    log = parser.add_argument_group("log")
+    log.add_argument("--time-column", default=None, help="name or 1-based number of the time column")
+    log.add_argument("--altitude-column", default=None, help="name or 1-based number of the altitude column")
+    log.add_argument("--log-units", choices=tuple(LOG_UNITS), default=None,
+                     help="altitude unit of the log (default: ft if its header says so, else m)")
+    log.add_argument("--log-reference", choices=LOG_REFERENCES, default="pad",
+                     help="the log's altitude is above the pad (default) or above sea level")
+
+
+def study(args: argparse.Namespace, cfg: RunConfig) -> int:
+    """The comparison of ``cfg``'s flight with the log of ``args``; prints it."""
+    from rocketperf.studies.compare import compare_log
+    if args.plot is not None:
+        check_output_dir(args.plot, "--plot")
+    log = read_log(args.log, time_column=args.time_column, altitude_column=args.altitude_column,
+                   units=args.log_units, reference=args.log_reference, site_altitude=cfg.site.altitude)
+    flight = fly_run(cfg)
+    warn(flight.warnings)
+    cmp = compare_log(flight, log)
+    if args.plot is not None:
+        from rocketperf.plots import plot_comparison
+        plot_comparison(cmp, flight, log, args.plot)
+    if args.json:
+        emit_json(cmp.as_dict())
+    else:
+        emit(compare_table(cmp, cfg.vehicle.name, str(args.log)))
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    return study(args, load_run(args))
+
+
+COMMAND = Command("compare", "the simulation against a flight-computer log: apogee and altitude errors "
+                             "(thesis 5.3)", run,
+                  parents=(vehicle_parent(), simulation_parent, json_parent(), plot_parent()),
+                  arguments=_arguments)

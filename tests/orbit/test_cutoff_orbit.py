@@ -1,0 +1,26 @@
+"""One rule for the orbit at final cutoff: the Flight's orbit, the Monte Carlo perigee and the
+compiled core's in-orbit check all come from the same elements of the same state."""
+from __future__ import annotations
+
+import dataclasses
+
+from rocketperf import simulate
+from rocketperf.io.config import load_vehicle
+from rocketperf.pack import pack
+from rocketperf.simulation import cutoff_orbit
+from rocketperf.studies.montecarlo import RESULTS, Base, fly_one
+
+
+def test_one_orbit_at_cutoff():
+    cfg = load_vehicle("small-launcher")
+    settings = dataclasses.replace(cfg.settings, until="burnout", record=False)
+    for min_perigee in (100e3, 1e9):  # in orbit, then not (a perigee above the bar is impossible)
+        s = dataclasses.replace(settings, min_perigee=min_perigee)
+        f = simulate(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, s)
+        cut = f.find("burnout", len(cfg.vehicle.stages))[0]
+        orbit = cutoff_orbit(pack(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, s).P, cut.altitude,
+                             cut.speed, cut.flight_path_angle)
+        assert orbit == f.orbit
+        assert orbit.in_orbit == bool(f.find("orbit")) == (min_perigee < 1e9)
+        row, why = fly_one(Base(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, s))
+        assert why == "" and row[RESULTS.index("perigee_altitude")] == orbit.perigee_altitude
