@@ -7,7 +7,7 @@ from enum import IntEnum
 
 from rocketperf.errors import InputError
 from rocketperf.integrate.tableaux import DEFAULT_METHOD, METHODS
-from rocketperf.models._checks import non_negative, positive, real
+from rocketperf.models._checks import in_range, non_negative, real
 
 
 class Until(IntEnum):
@@ -21,6 +21,19 @@ class Until(IntEnum):
 
 #: The names of :class:`Until`, as written in files and on the command line.
 UNTIL_CHOICES = tuple(u.name.lower() for u in Until)
+
+#: What the numbers of :class:`Settings` may be, ``key: (lowest, highest)``.  Outside these the
+#: answer is not worth having: a relative tolerance below 1e-14 cannot be met in double
+#: precision (the step size underflows), one above 0.1 is no accuracy at all; a step over
+#: 1000 s skips a whole burn; a run over 1e7 s (116 days) is many thousands of orbits.
+BOUNDS: dict[str, tuple[float, float]] = {
+    "step": (1e-9, 1000.0),
+    "rtol": (1e-14, 0.1),
+    "atol": (1e-14, 1e3),
+    "orbit_rtol": (1e-14, 0.1),
+    "orbit_atol": (1e-14, 1e3),
+    "max_time": (1e-3, 1e7),
+}
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -62,8 +75,8 @@ class Settings:
             raise InputError(f"simulation.method: unknown method {self.method!r}; "
                              f"choose one of {', '.join(METHODS)}")
         object.__setattr__(self, "method", name)
-        for key in ("step", "rtol", "atol", "orbit_rtol", "orbit_atol", "max_time"):
-            object.__setattr__(self, key, positive(f"simulation.{key}", getattr(self, key)))
+        for key, (low, high) in BOUNDS.items():
+            object.__setattr__(self, key, in_range(f"simulation.{key}", getattr(self, key), low, high))
         object.__setattr__(self, "min_perigee", non_negative("simulation.min_perigee", self.min_perigee))
         max_step = real(self.max_step)
         if max_step is None or not max_step > 0:  # inf allowed: no limit

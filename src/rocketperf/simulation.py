@@ -15,9 +15,29 @@ from rocketperf.pack import Packed, pack
 from rocketperf.result import Event, Flight, Maximum, Orbit
 from rocketperf.settings import Settings
 
+#: Kinds of the runs that cannot be flown or finished (:attr:`FlightError.kind`,
+#: :attr:`PreflightError.kind`): a few words each, by which a study groups its failed flights.
+TIPS_OVER = "tips over at launch"
+DOES_NOT_LIFT_OFF = "does not lift off"
+
 
 class FlightError(RuntimeError):
-    """The run could not be completed (e.g. the vehicle never lifts off)."""
+    """The run could not be completed (e.g. the vehicle never lifts off).
+
+    ``kind`` says why in a few words (:data:`DOES_NOT_LIFT_OFF`, ...), the message in full.
+    """
+
+    def __init__(self, message: str, kind: str = "run failed") -> None:
+        super().__init__(message)
+        self.kind = kind
+
+
+class PreflightError(InputError):
+    """A run that must not be flown (:func:`preflight`); ``kind`` as for :class:`FlightError`."""
+
+    def __init__(self, message: str, kind: str) -> None:
+        super().__init__(message)
+        self.kind = kind
 
 
 def run_packed(pk: Packed, settings: Settings) -> tuple[Array, Array, Array, Array, Array, Array, Array, int]:
@@ -81,6 +101,40 @@ def _drag_warnings(vehicle: Vehicle, max_mach: float) -> list[str]:
     return out
 
 
+def preflight(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings: Settings,
+              start: InFlight | None = None) -> Packed:
+    """The checks every run passes before it is flown, then its packed arrays.
+
+    :func:`simulate` and every flight of a study (Monte Carlo) go through this one function,
+    so that no study flies what ``fly`` refuses.
+
+    Raises
+    ------
+    PreflightError  (an InputError) for a launch that would tip the vehicle over at once;
+    InputError  for an inconsistent input found while packing
+    """
+    if start is None and launch.elevation < 90.0 and launch.rail_length == 0 and launch.turn_altitude == 0:
+        raise PreflightError(f"launch: with elevation {launch.elevation:g} deg the gravity turn would start "
+                             f"at zero speed and tip the vehicle over at once; give a rail_length or a "
+                             f"turn_altitude > 0 (or elevation = 90)", TIPS_OVER)
+    return pack(vehicle, site, launch, planet, settings, start)
+
+
+def check_liftoff(name: str, status: int, E: Array, stats: Array, start: InFlight | None = None) -> None:
+    """FlightError (:data:`DOES_NOT_LIFT_OFF`) unless the raw result of :func:`run_packed` lifted off.
+
+    The check after every run, of :func:`simulate` and of every flight of a study; ``E`` and
+    ``stats`` are the events and statistics of the compiled core, ``start`` the start in flight
+    (which needs no liftoff).
+    """
+    if status == NO_LIFTOFF:
+        raise FlightError(f"{name}: the thrust of stage 1 never exceeds the weight along the "
+                          f"rail; the vehicle does not lift off", DOES_NOT_LIFT_OFF)
+    if start is None and not np.any(E[:, 0] == EVENT_NAMES.index("liftoff")):
+        raise FlightError(f"{name}: the thrust of stage 1 does not exceed the weight along the "
+                          f"rail before t = {stats[13]:g} s; the vehicle does not lift off", DOES_NOT_LIFT_OFF)
+
+
 def simulate(vehicle: Vehicle, site: Site | None = None, launch: Launch | None = None,
              planet: Planet | None = None, settings: Settings | None = None,
              start: InFlight | None = None) -> Flight:
@@ -95,19 +149,10 @@ def simulate(vehicle: Vehicle, site: Site | None = None, launch: Launch | None =
     """
     site, launch, planet = site or Site(), launch or Launch(), planet or Planet()
     settings = settings or Settings()
-    if start is None and launch.elevation < 90.0 and launch.rail_length == 0 and launch.turn_altitude == 0:
-        raise InputError(f"launch: with elevation {launch.elevation:g} deg the gravity turn would start "
-                         f"at zero speed and tip the vehicle over at once; give a rail_length or a "
-                         f"turn_altitude > 0 (or elevation = 90)")
-    pk = pack(vehicle, site, launch, planet, settings, start)
+    pk = preflight(vehicle, site, launch, planet, settings, start)
     T, Y, X, K, E, stats, counts, status = run_packed(pk, settings)
-    if status == NO_LIFTOFF:
-        raise FlightError(f"{vehicle.name}: the thrust of stage 1 never exceeds the weight along the "
-                          f"rail; the vehicle does not lift off")
+    check_liftoff(vehicle.name, status, E, stats, start)
     events = tuple(_event(row) for row in E)
-    if start is None and not any(e.kind == "liftoff" for e in events):
-        raise FlightError(f"{vehicle.name}: the thrust of stage 1 does not exceed the weight along the "
-                          f"rail before t = {stats[13]:g} s; the vehicle does not lift off")
     warnings = list(pk.warnings) + _drag_warnings(vehicle, float(stats[3]))
     if status == STEP_LIMIT:
         warnings.append(f"stopped after {settings.max_steps} steps at t = {stats[13]:.6g} s")

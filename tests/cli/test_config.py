@@ -185,7 +185,7 @@ BAD = [
      ["simulation, key method", "unknown method", "dop853"]),
     ("unknown atmosphere", ("density = 1.1084", 'density = 1.1084\natmosphere = "mars"'),
      ["site, key atmosphere", "us1976"]),
-    ("negative step", ('until = "apogee"', "step = -0.1"), ["simulation, key step", "> 0"]),
+    ("negative step", ('until = "apogee"', "step = -0.1"), ["simulation, key step", "must be in [1e-09, 1000]"]),
     ("not TOML", ("[launch]", "[launch"), ["not a valid TOML file", "line"]),
 ]
 

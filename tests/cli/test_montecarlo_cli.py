@@ -68,7 +68,7 @@ def test_plots(tmp_path, dispersions):
 @pytest.mark.parametrize("text,match", [
     ('[dispersions]\n"stage.1.isp_scale" = { sigma = 1 }\n', "unknown input"),
     ('[dispersions]\n"stage.1.isp" = { sigma = -2 }\n', "must be >= 0"),
-    ('[dispersions\n', "not valid TOML"),
+    ('[dispersions\n', "not a valid TOML file"),
     ('x = 1\n[dispersions]\n', "no dispersions found"),
 ])
 def test_bad_dispersion_files(tmp_path, text, match):

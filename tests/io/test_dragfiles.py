@@ -81,7 +81,7 @@ def test_rasaero_short_row_and_bad_alpha(tmp_path: Path) -> None:
     short = "\n".join([*lines[:3], "0.02,0,0.5", *lines[3:]]) + "\n"
     fails(write(tmp_path, "a.csv", short), "line 4", "row has 3 columns")
     bad = RASAERO.replace("0.50,2,", "0.50,two,")
-    fails(write(tmp_path, "b.csv", bad), "line 6", "Alpha 'two' is not a number")
+    fails(write(tmp_path, "b.csv", bad), "line 6", "Alpha is not a number")
 
 
 def test_rasaero_mach_not_increasing(tmp_path: Path) -> None:
@@ -103,7 +103,7 @@ def test_negative_cd_and_negative_mach(tmp_path: Path) -> None:
 
 
 def test_bad_number_and_column_count(tmp_path: Path) -> None:
-    fails(write(tmp_path, "a.csv", "0,0.4\n1,inf\n"), "line 2", "CD 'inf' is not finite")
+    fails(write(tmp_path, "a.csv", "0,0.4\n1,inf\n"), "line 2", "CD is not finite")
     fails(write(tmp_path, "b.csv", "0,0.4,1\n1,0.3,1\n"), "line 1", "3 columns",
           "expected 2: Mach, CD")
 

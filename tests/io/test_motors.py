@@ -98,14 +98,14 @@ def test_eng_unknown_name_lists_the_names(tmp_path: Path) -> None:
 
 def test_eng_bad_thrust_names_the_line(tmp_path: Path) -> None:
     text = TWO_ENG.replace("0.05 600", "0.05 4x5")
-    msg = fails(write(tmp_path, "motor.eng", text), "line 10", "thrust '4x5'",
-                "not a number")
-    assert msg.startswith(f"{tmp_path / 'motor.eng'}, line 10: thrust '4x5'")
+    msg = fails(write(tmp_path, "motor.eng", text), "line 10", "thrust is not a number")
+    assert msg.startswith(f"{tmp_path / 'motor.eng'}, line 10: thrust is not a number")
+    assert "4x5" not in msg  # issue 16: the line and the problem, never the file's content
 
 
 def test_eng_non_finite_thrust(tmp_path: Path) -> None:
     fails(write(tmp_path, "m.eng", ONE_ENG.replace("0.5 60", "0.5 nan")),
-          "line 4", "thrust 'nan' is not finite")
+          "line 4", "thrust is not finite")
 
 
 def test_eng_header_needs_seven_fields(tmp_path: Path) -> None:
@@ -115,7 +115,7 @@ def test_eng_header_needs_seven_fields(tmp_path: Path) -> None:
 
 def test_eng_header_numbers_parse(tmp_path: Path) -> None:
     text = ONE_ENG.replace("0.0322 0.0832", "0.0322 heavy")
-    fails(write(tmp_path, "m.eng", text), "line 2", "total mass 'heavy'")
+    fails(write(tmp_path, "m.eng", text), "line 2", "total mass is not a number")
 
 
 def test_eng_propellant_heavier_than_motor(tmp_path: Path) -> None:
@@ -195,12 +195,12 @@ def test_rse_malformed_xml_names_the_line(tmp_path: Path) -> None:
 def test_rse_bad_attribute(tmp_path: Path) -> None:
     text = TWO_RSE.replace('t="0.1" f="150.0"', 't="0.1" f="lots"')
     fails(write(tmp_path, "m.rse", text), "engine 'H128W'", "<eng-data> #2",
-          "'lots' is not a number", name="H128W")
+          "thrust f is not a number", name="H128W")
 
 
 def test_rse_bad_mass_attribute(tmp_path: Path) -> None:
     text = TWO_RSE.replace('propWt="62.5"', 'propWt="6x"')
-    fails(write(tmp_path, "m.rse", text), "engine 'G80T'", "propWt [g] '6x'",
+    fails(write(tmp_path, "m.rse", text), "engine 'G80T'", "propWt [g] is not a number",
           name="H128W")
 
 
@@ -234,7 +234,7 @@ def test_csv_without_header_gets_name_and_zero_start(tmp_path: Path) -> None:
 
 
 def test_csv_bad_value_names_the_line(tmp_path: Path) -> None:
-    fails(write(tmp_path, "c.csv", "t,F\n0,0\n0.1,4x5\n"), "line 3", "thrust '4x5'")
+    fails(write(tmp_path, "c.csv", "t,F\n0,0\n0.1,4x5\n"), "line 3", "thrust is not a number")
 
 
 def test_csv_wrong_column_count(tmp_path: Path) -> None:

@@ -23,4 +23,4 @@ def test_one_orbit_at_cutoff():
         assert orbit == f.orbit
         assert orbit.in_orbit == bool(f.find("orbit")) == (min_perigee < 1e9)
         row, why = fly_one(Base(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, s))
-        assert why == "" and row[RESULTS.index("perigee_altitude")] == orbit.perigee_altitude
+        assert why is None and row[RESULTS.index("perigee_altitude")] == orbit.perigee_altitude

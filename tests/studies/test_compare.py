@@ -158,7 +158,7 @@ def test_liftoff_rule_on_constructed_signals():
 def test_command_json_table_and_plot(flight, tmp_path, capsys):
     log = tmp_path / "flight.csv"
     log.write_text("time,altitude\n" + "".join(f"{float(x)!r},{float(y)!r}\n" for x, y in zip(flight.time + 2, flight.altitude)))
-    cfg = types.SimpleNamespace(vehicle=VEHICLE, site=Site(), launch=Launch(), planet=Planet(), settings=DENSE)
+    cfg = types.SimpleNamespace(inputs=(), vehicle=VEHICLE, site=Site(), launch=Launch(), planet=Planet(), settings=DENSE)
     parser = build_parser()
     args = parser.parse_args(["compare", "errata-1", str(log), "--json", "--plot", str(tmp_path / "figs")])
     assert compare_command.study(args, cfg) == 0

@@ -158,7 +158,7 @@ def test_limiters_name_layers_not_thrust_curves():
 
 
 def test_command_table_json_and_plots(capsys, tmp_path):
-    cfg = types.SimpleNamespace(vehicle=SMOOTH, site=SMOOTH_SITE, launch=Launch(), planet=Planet(),
+    cfg = types.SimpleNamespace(inputs=(), vehicle=SMOOTH, site=SMOOTH_SITE, launch=Launch(), planet=Planet(),
                                 settings=Settings())
     parser = build_parser()
     args = parser.parse_args(["converge", "smooth", "--steps", "0.2:0.025", "--all-methods", "--json",

@@ -191,7 +191,7 @@ def test_json_keys_and_command(capsys):
     assert {"burnout_time", "burnout_speed", "burnout_altitude"} <= set(d["stages"][0])
     assert {"apogee", "apogee_time"} <= set(d["drag_free"]) and {"apogee", "apogee_time"} <= set(d["simulated"])
 
-    cfg = types.SimpleNamespace(vehicle=THREE, site=Site(), launch=Launch(), planet=Planet(), settings=Settings())
+    cfg = types.SimpleNamespace(inputs=(), vehicle=THREE, site=Site(), launch=Launch(), planet=Planet(), settings=Settings())
     parser = build_parser()
     args = parser.parse_args(["handcalc", "three-stage", "--speed", "400", "--density", "0.7", "--json"])
     assert handcalc_command.study(args, cfg) == 0

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from rocketperf import ConstantCD, ConstantThrust, InputError, Launch, Planet, Settings, Site, Stage, Vehicle
-from rocketperf.studies.montecarlo import Base, parse_dispersions, run_montecarlo, worker_context
+from rocketperf.studies.montecarlo import BAD_INPUT, Base, parse_dispersions, run_montecarlo, worker_context
 
 G0 = 9.80665
 T, ISP, STRUCT, PROP = 4690.0, 197.0, 24.0, 10.6  # ERRATA Preset 3 stage
@@ -24,11 +24,11 @@ def _apex(prop: np.ndarray) -> np.ndarray:
     return hbo + vbo ** 2 / (2 * G0)
 
 
-def _base() -> Base:
+def _base(launch: Launch | None = None) -> Base:
     st = Stage(isp=ISP, area=0.0189, structure_mass=STRUCT, propellant_mass=PROP,
                propulsion=ConstantThrust(thrust=T), aero=ConstantCD(cd=0.0))
-    return Base(Vehicle(name="v", stages=(st,)), Site(), Launch(elevation=90.0), Planet(gravity="uniform"),
-                Settings())
+    return Base(Vehicle(name="v", stages=(st,)), Site(), launch or Launch(elevation=90.0),
+                Planet(gravity="uniform"), Settings())
 
 
 def test_propellant_dispersion_against_the_closed_form():
@@ -52,10 +52,11 @@ def test_same_seed_same_flights_whatever_the_jobs():
     ds = parse_dispersions({"stage.1.propellant_mass": {"sigma": 0.2},
                             "launch.elevation": {"low": 80.0, "high": 89.0},
                             "stage.1.cd_scale": {"sigma_percent": 5.0}}, 1, "d.toml")
-    one = run_montecarlo(_base(), ds, 120, seed=11, jobs=1)
-    two = run_montecarlo(_base(), ds, 120, seed=11, jobs=2)
-    assert np.array_equal(one.results, two.results, equal_nan=True)
-    other = run_montecarlo(_base(), ds, 120, seed=12, jobs=2)
+    railed = _base(Launch(elevation=90.0, rail_length=5.0))  # below 90 deg a flight needs a rail
+    one = run_montecarlo(railed, ds, 120, seed=11, jobs=1)
+    two = run_montecarlo(railed, ds, 120, seed=11, jobs=2)
+    assert not any(one.failures) and np.array_equal(one.results, two.results, equal_nan=True)
+    other = run_montecarlo(railed, ds, 120, seed=12, jobs=2)
     assert not np.array_equal(one.results, other.results, equal_nan=True)
 
 
@@ -77,7 +78,9 @@ def test_failed_flights_are_counted_with_their_reason():
     mc = run_montecarlo(_base(), ds, 60, seed=1, jobs=1)
     failed = mc.failed()
     assert sum(failed.values()) == int(np.sum(mc.inputs["stage.1.structure_mass"] <= 0))
-    assert all("structure_mass" in why for why in failed)
+    assert list(failed) == [BAD_INPUT]  # grouped by kind (issue 16), not by message
+    examples = mc.failure_examples()[BAD_INPUT]
+    assert 1 <= len(examples) <= 3 and all("structure_mass" in why for why in examples)
 
 
 @pytest.mark.parametrize("table,match", [

@@ -12,6 +12,7 @@ status 2.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 
@@ -28,6 +29,8 @@ COMMANDS: dict[str, Command] = {m.COMMAND.name: m.COMMAND for m in
                                 (fly, presets, handcalc, converge, compare, kick, montecarlo)}
 #: Exit status of Ctrl-C (128 + SIGINT).
 EXIT_INTERRUPTED = 130
+#: Exit status when stdout's reader went away (128 + SIGPIPE, as a program killed by it).
+EXIT_BROKEN_PIPE = 141
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -53,8 +56,35 @@ def _message(err: BaseException) -> str:
     return str(err)
 
 
+def _interrupted(err: BaseException) -> bool:
+    """True for Ctrl-C, also when it surfaced inside a C call as a SystemError."""
+    seen: set[int] = set()
+    e: BaseException | None = err
+    while e is not None and id(e) not in seen:
+        if isinstance(e, KeyboardInterrupt):
+            return True
+        seen.add(id(e))
+        e = e.__cause__ or e.__context__
+    return False
+
+
+def _quiet_stdout() -> None:
+    """After a closed pipe on stdout: point it at /dev/null so the exit flush stays silent."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError):  # stdout is not a real file (a test's buffer)
+        pass
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line ``argv`` (default ``sys.argv[1:]``); returns the exit status."""
+    """Run the command line ``argv`` (default ``sys.argv[1:]``); returns the exit status.
+
+    0 on success; 1 where a command says so (``kick`` without a solution); 2 for a bad input, a
+    failed run or a file-system error (one line on stderr); 130 on Ctrl-C; 141 when the reader
+    of stdout went away (``rocketperf ... | head -1``), silently.
+    """
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
@@ -62,9 +92,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(stop.code or 0)
     try:
         return int(args.run(args))
+    except BrokenPipeError as err:
+        if err.filename is not None:  # an output file (a pipe) closed early: say so
+            print(f"rocketperf: error: {_message(err)}", file=sys.stderr)
+            return EXIT_ERROR
+        _quiet_stdout()
+        return EXIT_BROKEN_PIPE
     except (InputError, FlightError, OSError) as err:
         print(f"rocketperf: error: {_message(err)}", file=sys.stderr)
         return EXIT_ERROR
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, SystemError) as err:
+        if not _interrupted(err):
+            raise
         print("rocketperf: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED

@@ -12,8 +12,6 @@ import argparse
 import dataclasses
 import json
 import math
-import os
-import secrets
 import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -21,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from rocketperf._json import json_ready
+from rocketperf.cli._output import Outputs
 from rocketperf.errors import InputError
 from rocketperf.integrate.tableaux import METHODS
 from rocketperf.io.config import RunConfig, load_vehicle
@@ -28,9 +27,25 @@ from rocketperf.result import Flight
 from rocketperf.settings import UNTIL_CHOICES, Settings
 from rocketperf.simulation import FlightError, simulate
 
-__all__ = ["EXIT_ERROR", "Command", "check_output_dir", "check_output_file", "emit_json", "fly_run",
-           "json_parent", "load_run", "non_negative", "positive", "positive_int", "simulation_parent",
-           "vehicle_parent", "warn", "write_atomic"]
+__all__ = [
+    "EXIT_ERROR",
+    "Command",
+    "declare_outputs",
+    "emit",
+    "emit_json",
+    "fly_run",
+    "json_parent",
+    "load_run",
+    "non_negative",
+    "non_negative_int",
+    "plot_parent",
+    "positive",
+    "positive_int",
+    "simulation_parent",
+    "vehicle_parent",
+    "warn",
+    "whole_number",
+]
 
 #: Exit status of a bad input, a failed run or a file-system error.
 EXIT_ERROR = 2
@@ -71,15 +86,26 @@ positive = _number(0.0, low_ok=False)
 non_negative = _number(0.0, low_ok=True)
 
 
-def positive_int(text: str) -> int:
-    """An argparse type: a whole number >= 1."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1, got {text!r}")
-    return value
+def whole_number(low: int, high: int | None = None) -> Callable[[str], int]:
+    """An argparse type: a whole number >= ``low`` (and <= ``high``; at most 20 digits)."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text) if len(text.strip()) <= 20 else None
+        except ValueError:
+            value = None
+        if value is None:
+            raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}")
+        if value < low:
+            raise argparse.ArgumentTypeError(f"must be >= {low}, got {text!r}")
+        if high is not None and value > high:
+            raise argparse.ArgumentTypeError(f"must be <= {high:,}, got {text!r}")
+        return value
+
+    return parse
+
+
+positive_int = whole_number(1)
+non_negative_int = whole_number(0)
 
 
 # --------------------------------------------------------------------------- option sets
@@ -167,30 +193,22 @@ def fly_run(cfg: RunConfig) -> Flight:
 
 # --------------------------------------------------------------------------- outputs
 
-def check_output_file(path: Path, option: str) -> None:
-    """InputError unless ``path`` can be written: its folder exists and it is not a folder."""
-    if path.is_dir():
-        raise InputError(f"{option} {path}: is a directory; give a file name")
-    if not path.parent.is_dir():
-        raise InputError(f"{option} {path}: the directory {path.parent} does not exist")
-
-
-def check_output_dir(path: Path, option: str) -> None:
-    """InputError when ``path`` exists and is not a folder."""
-    if path.exists() and not path.is_dir():
-        raise InputError(f"{option} {path}: exists and is not a directory")
-
-
-def write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to a temporary file beside ``path``, then rename it to ``path``."""
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
-    try:
-        with open(tmp, "x", encoding="utf-8", newline="") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+def declare_outputs(args: argparse.Namespace, cfg: RunConfig, *, files: Sequence[str] = (),
+                    folders: Sequence[str] = (), inputs: Sequence[Path | str] = ()) -> Outputs:
+    """The outputs named by the options ``files`` (``--csv PATH``) and ``folders`` (``--plot DIR``)
+    of ``args``, checked now (before the run) against each other and the run's inputs."""
+    outputs = Outputs()
+    outputs.add_inputs([*cfg.inputs, *inputs])
+    for name in files:
+        if (path := getattr(args, name)) is not None:
+            outputs.file(path, f"--{name}")
+    for name in folders:
+        if (path := getattr(args, name)) is not None:
+            outputs.folder(path, f"--{name}")
+    if outputs.takes_stdout and getattr(args, "json", False):
+        raise InputError(f"{outputs.takes_stdout} - and --json both write to standard output; "
+                         f"give {outputs.takes_stdout} a file name")
+    return outputs
 
 
 def warn(warnings: Sequence[str]) -> None:
@@ -199,9 +217,11 @@ def warn(warnings: Sequence[str]) -> None:
         print(f"rocketperf: warning: {w}", file=sys.stderr)
 
 
-def emit(text: str) -> None:
-    """Print ``text`` on stdout (one newline at its end)."""
-    sys.stdout.write(text if text.endswith("\n") else text + "\n")
+def emit(text: str, outputs: Outputs | None = None) -> None:
+    """Print ``text`` on stdout (one newline at its end); on stderr when an output of
+    ``outputs`` takes stdout (``--csv -``)."""
+    stream = sys.stderr if outputs is not None and outputs.takes_stdout else sys.stdout
+    stream.write(text if text.endswith("\n") else text + "\n")
 
 
 def emit_json(obj: Any) -> None:

@@ -5,7 +5,7 @@ import argparse
 
 from rocketperf.cli._common import (
     Command,
-    check_output_dir,
+    declare_outputs,
     emit,
     emit_json,
     fly_run,
@@ -35,8 +35,7 @@ def _arguments(parser: argparse.ArgumentParser) -> None:
 def study(args: argparse.Namespace, cfg: RunConfig) -> int:
     """The comparison of ``cfg``'s flight with the log of ``args``; prints it."""
     from rocketperf.studies.compare import compare_log
-    if args.plot is not None:
-        check_output_dir(args.plot, "--plot")
+    outputs = declare_outputs(args, cfg, folders=["plot"], inputs=[args.log])
     log = read_log(args.log, time_column=args.time_column, altitude_column=args.altitude_column,
                    units=args.log_units, reference=args.log_reference, site_altitude=cfg.site.altitude)
     flight = fly_run(cfg)
@@ -44,7 +43,9 @@ def study(args: argparse.Namespace, cfg: RunConfig) -> int:
     cmp = compare_log(flight, log)
     if args.plot is not None:
         from rocketperf.plots import plot_comparison
-        plot_comparison(cmp, flight, log, args.plot)
+        with outputs.staging_folder(args.plot, "--plot") as folder:
+            plot_comparison(cmp, flight, log, folder)
+    outputs.commit()
     if args.json:
         emit_json(cmp.as_dict())
     else:

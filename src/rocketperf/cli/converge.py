@@ -6,7 +6,7 @@ import math
 
 from rocketperf.cli._common import (
     Command,
-    check_output_dir,
+    declare_outputs,
     emit,
     emit_json,
     json_parent,
@@ -58,14 +58,15 @@ def _arguments(parser: argparse.ArgumentParser) -> None:
 def study(args: argparse.Namespace, cfg: RunConfig) -> int:
     """The convergence study of ``cfg`` with the options of ``args``; prints it."""
     from rocketperf.studies.converge import convergence
-    if args.plot is not None:
-        check_output_dir(args.plot, "--plot")
+    outputs = declare_outputs(args, cfg, folders=["plot"])
     conv = convergence(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, cfg.settings,
                        method=args.method or DEFAULT_METHOD, steps=parse_steps(args.steps),
                        all_methods=args.all_methods, keep_flights=args.plot is not None)
     if args.plot is not None:
         from rocketperf.plots import plot_convergence
-        plot_convergence(conv, args.plot)
+        with outputs.staging_folder(args.plot, "--plot") as folder:
+            plot_convergence(conv, folder)
+    outputs.commit()
     if args.json:
         emit_json(conv.as_dict())
     else:

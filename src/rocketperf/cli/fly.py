@@ -7,8 +7,7 @@ from pathlib import Path
 
 from rocketperf.cli._common import (
     Command,
-    check_output_dir,
-    check_output_file,
+    declare_outputs,
     emit,
     emit_json,
     fly_run,
@@ -18,7 +17,6 @@ from rocketperf.cli._common import (
     simulation_parent,
     vehicle_parent,
     warn,
-    write_atomic,
 )
 from rocketperf.report import DISPLAY, flight_csv, human_report
 
@@ -29,35 +27,36 @@ OUTPUT_STEP = 0.1
 
 def _arguments(parser: argparse.ArgumentParser) -> None:
     out = parser.add_argument_group("output")
-    out.add_argument("--csv", type=Path, metavar="PATH", help="write the time series as CSV")
+    out.add_argument("--csv", type=Path, metavar="PATH",
+                     help="write the time series as CSV ('-': standard output; the summary then goes "
+                          "to standard error)")
     out.add_argument("--units", choices=list(DISPLAY), default="si",
                      help="units of the readable summary (JSON and CSV are always SI)")
 
 
 def run(args: argparse.Namespace) -> int:
     """Fly a vehicle and print its events, apogee and maxima."""
-    if args.csv is not None:
-        check_output_file(args.csv, "--csv")
-    if args.plot is not None:
-        check_output_dir(args.plot, "--plot")
     cfg = load_run(args)
+    outputs = declare_outputs(args, cfg, files=["csv"], folders=["plot"])
     if (args.csv is not None or args.plot is not None) and args.max_step is None:
         cfg = dataclasses.replace(cfg, settings=dataclasses.replace(cfg.settings, max_step=OUTPUT_STEP))
     flight = fly_run(cfg)
     warn(flight.warnings)
     notes = []
     if args.csv is not None:
-        write_atomic(args.csv, flight_csv(flight))
-        notes.append(f"time series written to {args.csv}")
+        outputs.put(args.csv, "--csv", flight_csv(flight))
+        notes.append(f"time series written to {'standard output' if str(args.csv) == '-' else args.csv}")
     if args.plot is not None:
         from rocketperf.plots import plot_flight, plot_trajectory_curved  # matplotlib only now
-        written = plot_flight(flight, args.plot)
-        written.append(plot_trajectory_curved(flight, cfg.planet.radius, cfg.site.altitude, args.plot))
+        with outputs.staging_folder(args.plot, "--plot") as folder:
+            written = plot_flight(flight, folder)
+            written.append(plot_trajectory_curved(flight, cfg.planet.radius, cfg.site.altitude, folder))
         notes.append(f"{len(written)} figures written to {args.plot}")
+    outputs.commit()
     if args.json:
         emit_json(flight.summary())
     else:
-        emit("\n".join([human_report(flight, cfg, args.units), *notes]))
+        emit("\n".join([human_report(flight, cfg, args.units), *notes]), outputs)
     return 0
 
 

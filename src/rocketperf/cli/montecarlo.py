@@ -2,28 +2,30 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
-import tomllib
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from rocketperf.cli._common import (
     Command,
-    check_output_dir,
-    check_output_file,
+    declare_outputs,
     emit,
     emit_json,
     json_parent,
     load_run,
+    non_negative_int,
     plot_parent,
     positive_int,
     simulation_parent,
     vehicle_parent,
-    write_atomic,
+    warn,
+    whole_number,
 )
 from rocketperf.errors import InputError
 from rocketperf.io.config import RunConfig
+from rocketperf.io.files import read_toml
 from rocketperf.report import montecarlo_csv, montecarlo_table
 
 if TYPE_CHECKING:
@@ -31,12 +33,29 @@ if TYPE_CHECKING:
 
 
 def _arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("-n", type=positive_int, default=1000, metavar="N", help="number of flights (default 1000)")
+    parser.add_argument("-n", type=whole_number(1, MAX_FLIGHTS), default=1000, metavar="N",
+                        help=f"number of flights (default 1000, at most {MAX_FLIGHTS:,})")
     parser.add_argument("--dispersions", type=Path, metavar="FILE",
                         help="TOML file of dispersions (default: the vehicle file's [dispersions])")
-    parser.add_argument("--seed", type=int, help="random seed: the same seed gives the same flights")
-    parser.add_argument("--jobs", type=positive_int, help="worker processes (default: all cores)")
+    parser.add_argument("--seed", type=non_negative_int, help="random seed, a whole number >= 0: the same "
+                                                              "seed gives the same flights")
+    parser.add_argument("--jobs", type=positive_int, help=f"worker processes (default and most: the "
+                                                          f"{CORES} cores)")
     parser.add_argument("--csv", type=Path, metavar="PATH", help="one row per flight: inputs and results")
+
+
+#: The most flights of one study: their inputs and results stay in memory (~100 bytes each).
+MAX_FLIGHTS = 1_000_000
+#: The cores of this machine: the most workers that can help.
+CORES = os.cpu_count() or 1
+
+
+def _jobs(requested: int | None) -> int | None:
+    """``--jobs``, capped at the cores (with a warning above them)."""
+    if requested is not None and requested > CORES:
+        warn([f"--jobs {requested}: this machine has {CORES} cores; using {CORES} workers"])
+        return CORES
+    return requested
 
 
 def _dispersions(args: argparse.Namespace, cfg: RunConfig) -> list[Dispersion]:
@@ -47,12 +66,7 @@ def _dispersions(args: argparse.Namespace, cfg: RunConfig) -> list[Dispersion]:
             raise InputError(f"{where}: no [dispersions] table; give one or use --dispersions FILE")
     else:
         where = str(args.dispersions)
-        try:
-            raw = tomllib.loads(args.dispersions.read_text(encoding="utf-8"))
-        except OSError as err:
-            raise InputError(f"{where}: cannot read the dispersions file ({err.strerror or err})") from err
-        except tomllib.TOMLDecodeError as err:
-            raise InputError(f"{where}: not valid TOML ({err})") from err
+        raw = read_toml(args.dispersions, where)
         table = raw.get("dispersions", raw)
         if not isinstance(table, dict) or not table:
             raise InputError(f"{where}: no dispersions found; expected a [dispersions] table")
@@ -83,18 +97,18 @@ def study(args: argparse.Namespace, cfg: RunConfig) -> int:
     """The Monte Carlo study of ``cfg`` with the options of ``args``; prints it."""
     from rocketperf.studies.montecarlo import PERCENTILES, RESULTS, Base, run_montecarlo
     dispersions = _dispersions(args, cfg)
-    if args.csv is not None:
-        check_output_file(args.csv, "--csv")
-    if args.plot is not None:
-        check_output_dir(args.plot, "--plot")
+    extra = [] if args.dispersions is None else [args.dispersions]
+    outputs = declare_outputs(args, cfg, files=["csv"], folders=["plot"], inputs=extra)
     base = Base(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, cfg.settings)
-    mc = run_montecarlo(base, dispersions, args.n, seed=args.seed, jobs=args.jobs,
+    mc = run_montecarlo(base, dispersions, args.n, seed=args.seed, jobs=_jobs(args.jobs),
                         progress=_Progress(not args.json))
     if args.csv is not None:
-        write_atomic(args.csv, montecarlo_csv(mc, RESULTS))
+        outputs.put(args.csv, "--csv", montecarlo_csv(mc, RESULTS))
     if args.plot is not None:
         from rocketperf.plots import plot_montecarlo
-        plot_montecarlo(mc, args.plot)
+        with outputs.staging_folder(args.plot, "--plot") as folder:
+            plot_montecarlo(mc, folder)
+    outputs.commit()
     if args.json:
         summary: dict[str, Any] = {"name": cfg.vehicle.name, **mc.as_dict()}
         emit_json(summary)
@@ -104,7 +118,8 @@ def study(args: argparse.Namespace, cfg: RunConfig) -> int:
                     f"({mc.n / mc.wall_time:,.0f} flights/s, {mc.jobs} jobs, seed {mc.seed})",
                     "dispersed: " + ", ".join(d.name for d in dispersions),
                     montecarlo_table(mc, PERCENTILES),
-                    f"failed: {sum(failed.values())}" + "".join(f"\n  {k}: {v}" for k, v in failed.items())]))
+                    f"failed: {sum(failed.values())}" + "".join(f"\n  {k}: {v}" for k, v in failed.items())]),
+         outputs)
     return 0
 
 

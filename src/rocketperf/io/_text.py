@@ -7,31 +7,26 @@ from pathlib import Path
 import numpy as np
 
 from rocketperf.errors import InputError
+from rocketperf.io import files
 from rocketperf.io.units import is_number, parse_number
 
 Row = tuple[float, float, str]  # first value, second value, where (file and line)
 
 
 def read_bytes(path: Path | str) -> bytes:
-    """Return a file's content, or raise `InputError` naming the path."""
-    try:
-        return Path(path).read_bytes()
-    except OSError as err:
-        reason = err.strerror or type(err).__name__
-        raise InputError(f"{path}: cannot read the file ({reason})") from err
+    """Return a motor or drag file's content (:func:`rocketperf.io.files.read_bytes`: a regular
+    file of at most :data:`~rocketperf.io.files.TABLE_LIMIT`), or raise `InputError` naming it."""
+    return files.read_bytes(path, str(path), limit=files.TABLE_LIMIT)
 
 
 def read_table_lines(path: Path | str, comment: str) -> list[tuple[int, str]]:
     """Return ``(line number, stripped text)`` of a text file's content lines.
 
     Blank lines and text from `comment` to the end of a line are dropped.
-    The file is decoded as UTF-8, falling back to Latin-1.
+    The file is decoded as UTF-8 (:func:`rocketperf.io.files.decode`: a byte-order mark is
+    dropped, a byte that is not UTF-8 is an error naming its line).
     """
-    data = read_bytes(path)
-    try:
-        text = data.decode("utf-8-sig")
-    except UnicodeDecodeError:
-        text = data.decode("latin-1")
+    text = files.decode(read_bytes(path), str(path))
     kept = [(n, line.split(comment, 1)[0].strip())
             for n, line in enumerate(text.splitlines(), start=1)]
     return [(n, line) for n, line in kept if line]
@@ -47,7 +42,8 @@ def two_column_rows(rows: list[tuple[int, str]], src: str,
     """Parse ``(line number, text)`` rows of two numbers each.
 
     A first row without any number is a header and is skipped.  Returns
-    ``(first, second, where)`` per row; `columns` name them in messages.
+    ``(first, second, where)`` per row; `columns` name them in messages, which
+    never show the file's text.
     """
     if rows and not any(is_number(f) for f in split_fields(rows[0][1])):
         rows = rows[1:]
@@ -55,10 +51,10 @@ def two_column_rows(rows: list[tuple[int, str]], src: str,
     for lineno, text in rows:
         where, fields = f"{src}, line {lineno}", split_fields(text)
         if len(fields) != 2:
-            raise InputError(f"{where}: row has {len(fields)} columns ({text!r}); "
+            raise InputError(f"{where}: row has {len(fields)} columns; "
                              f"expected 2: {columns[0]}, {columns[1]}")
-        table.append((parse_number(fields[0], where, columns[0]),
-                      parse_number(fields[1], where, columns[1]), where))
+        table.append((parse_number(fields[0], where, columns[0], echo=False),
+                      parse_number(fields[1], where, columns[1], echo=False), where))
     return table
 
 

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import dataclasses
 import os
-import tomllib
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,6 +18,7 @@ from typing import Any, TypeVar
 from rocketperf.constants import R_AIR
 from rocketperf.errors import InputError
 from rocketperf.io.dragfiles import read_drag
+from rocketperf.io.files import printable, read_toml
 from rocketperf.io.motors import MotorData, read_motor
 from rocketperf.io.schema import SECTIONS, STAGE_ONE_OF, TABLES, TOP_KEYS, check_keys, convert, suggestion
 from rocketperf.models.aero import Aero, ConstantCD, DragProfile
@@ -50,6 +50,8 @@ class RunConfig:
     vehicle, site, launch, planet, settings : the model inputs of :func:`rocketperf.simulate`
     source_path : Path  the vehicle file
     dispersions : dict  the raw ``[dispersions]`` table (empty when absent)
+    inputs : tuple of Path  every file the run reads: the vehicle file and the motor and drag
+        files it names (an output must never be one of them)
     """
 
     vehicle: Vehicle
@@ -59,6 +61,7 @@ class RunConfig:
     settings: Settings
     source_path: Path
     dispersions: dict[str, Any] = field(default_factory=dict)
+    inputs: tuple[Path, ...] = ()
 
     @property
     def label(self) -> str:
@@ -72,6 +75,7 @@ class _Source:
 
     path: Path
     label: str
+    files: list[Path] = field(default_factory=list)  # every file named in it, as read
 
     def at(self, section: str = "", key: str = "") -> str:
         """``"rrc.toml, stage 1, key isp"`` (section and key optional)."""
@@ -107,16 +111,7 @@ def _model(cls: Callable[..., T], prefix: str, keys: Iterable[str], **kwargs: An
 
 
 def _read_toml(path: Path, label: str) -> dict[str, Any]:
-    try:
-        with open(path, "rb") as fh:
-            return tomllib.load(fh)
-    except tomllib.TOMLDecodeError as err:
-        raise InputError(f"{label}: not a valid TOML file: {err}") from err
-    except UnicodeDecodeError as err:
-        raise InputError(f"{label}: not a valid TOML file: not UTF-8 text ({err.reason} "
-                         f"at byte {err.start})") from err
-    except OSError as err:
-        raise InputError(f"{label}: cannot read the file ({err.strerror or err})") from err
+    return read_toml(path, label)  # the one reader of input files (size, file type, UTF-8)
 
 
 def _table(doc: Mapping[str, Any], name: str, src: _Source) -> dict[str, Any]:
@@ -185,7 +180,9 @@ def _one_of(values: Mapping[str, Any], src: _Source, section: str) -> None:
 
 
 def _file(values: Mapping[str, Any], key: str, src: _Source) -> Path:
-    return src.path.parent / Path(values[key]).expanduser()
+    path = src.path.parent / Path(values[key]).expanduser()
+    src.files.append(path)
+    return path
 
 
 def _motor(values: Mapping[str, Any], src: _Source, section: str) -> MotorData | None:
@@ -258,6 +255,8 @@ def _text_key(doc: Mapping[str, Any], key: str, src: _Source, default: str) -> s
 
 def resolve_vehicle(spec: str | os.PathLike[str]) -> Path:
     """The vehicle file of ``spec``: an existing file, else a bundled preset's name."""
+    if "\0" in os.fspath(spec):
+        raise InputError(f"{printable(os.fspath(spec))}: the file name holds a NUL character")
     path = Path(spec).expanduser()
     if path.is_file():
         return path
@@ -297,7 +296,8 @@ def load_vehicle(spec: str | os.PathLike[str]) -> RunConfig:
         planet=_build(Planet, "planet", doc, src),
         settings=_build(Settings, "simulation", doc, src),
         source_path=path,
-        dispersions=dict(_table(doc, "dispersions", src)))
+        dispersions=dict(_table(doc, "dispersions", src)),
+        inputs=(path, *src.files))
 
 
 def list_presets() -> list[tuple[str, str]]:

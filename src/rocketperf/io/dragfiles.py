@@ -16,6 +16,7 @@ import numpy as np
 from rocketperf.errors import InputError
 from rocketperf.io._text import frozen_array, read_table_lines, two_column_rows
 from rocketperf.io.units import parse_number
+from rocketperf.models.limits import plausible
 
 __all__ = ["DragData", "read_drag"]
 
@@ -79,7 +80,7 @@ def _rasaero_rows(rows: list[tuple[int, str]], src: str) -> list[_Row]:
         if len(cells) < needed:
             raise InputError(f"{where}: row has {len(cells)} columns; at least "
                              f"{needed} expected, as in the header")
-        value = {c: parse_number(cells[i], where, c) for c, i in indices.items()}
+        value = {c: parse_number(cells[i], where, c, echo=False) for c, i in indices.items()}
         if value["Alpha"] == 0.0:
             table.append((value["Mach"], value["CD Power-Off"],
                           value["CD Power-On"], where))
@@ -102,6 +103,8 @@ def _check(table: list[_Row], src: str) -> None:
             if cd < 0.0:
                 raise InputError(f"{where}: {label} {cd:g} is negative; "
                                  "CD must be >= 0")
+            plausible(f"{where}: {label}", cd, "drag coefficient")
+        plausible(f"{where}: Mach", mach, "Mach number")
         if k > 0 and mach <= table[k - 1][0]:
             raise InputError(f"{where}: Mach {mach:g} is not above the previous "
                              f"Mach {table[k - 1][0]:g} ({table[k - 1][3]}); Mach "

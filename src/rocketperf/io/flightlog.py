@@ -19,7 +19,10 @@ from pathlib import Path
 import numpy as np
 
 from rocketperf.errors import InputError
+from rocketperf.io.files import LOG_LIMIT, read_text
 from rocketperf.io.units import UNITS
+from rocketperf.models._checks import shown
+from rocketperf.models.limits import plausible
 from rocketperf.studies.compare import FlightLog
 
 __all__ = ["LOG_REFERENCES", "LOG_UNITS", "FlightLog", "read_log"]
@@ -66,9 +69,17 @@ def _detect_units(name: str) -> str:
     return "ft" if _unit_words(name) & {"ft", "feet", "foot"} else "m"
 
 
-def _split_header(line: str, sep: str | None, ncols: int) -> list[str]:
+def _csv(line: str, sep: str, where: str) -> list[str]:
+    """The cells of one CSV line; a cell over the csv module's field limit is an error of that line."""
+    try:
+        return next(csv.reader([line], delimiter=sep))
+    except csv.Error as err:  # e.g. "field larger than field limit (131072)": no content shown
+        raise InputError(f"{where}: cannot split the line into cells ({err})") from None
+
+
+def _split_header(line: str, sep: str | None, ncols: int, where: str) -> list[str]:
     if sep is not None:
-        return [c.strip().strip('"') for c in next(csv.reader([line], delimiter=sep))]
+        return [c.strip().strip('"') for c in _csv(line, sep, where)]
     if ncols and len(re.split(r"\s{2,}|\t", line.strip())) == ncols:
         return re.split(r"\s{2,}|\t", line.strip())
     cells: list[str] = []
@@ -82,10 +93,10 @@ def _split_header(line: str, sep: str | None, ncols: int) -> list[str]:
     return cells
 
 
-def _split(line: str, sep: str | None) -> list[str]:
+def _split(line: str, sep: str | None, where: str) -> list[str]:
     if sep is None:
         return line.split()
-    return [c.strip() for c in next(csv.reader([line], delimiter=sep))]
+    return [c.strip() for c in _csv(line, sep, where)]
 
 
 def _number(cell: str) -> float | None:
@@ -108,22 +119,21 @@ def _pick(spec: str | None, header: list[str], test: Callable[[str], bool], defa
         for i, h in enumerate(header):
             if h.strip().lower() == s.lower():
                 return i
-        raise InputError(f"{where}: no {what} column named {s!r}; columns: {', '.join(header) or '(no header)'}")
+        columns = f"the header has {len(header)} columns" if header else "the file has no header"
+        raise InputError(f"{where}: no {what} column named {shown(s)}; {columns}: give one of its "
+                         f"names or a column number")
     if not header:
         return default
     for i, h in enumerate(header):
         if test(h):
             return i
-    raise InputError(f"{where}: no {what} column found among {', '.join(header)}; "
-                     f"name it with --{what}-column")
+    raise InputError(f"{where}: no {what} column found among the {len(header)} columns of the header; "
+                     f"name it with --{what}-column (a name or a column number)")
 
 
 def _lines(path: Path) -> list[tuple[int, str, bool]]:
-    """(line number, text, is_comment) of the non-blank lines."""
-    try:
-        text = path.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read the log: {exc.strerror or exc}") from None
+    """(line number, text, is_comment) of the non-blank lines (bytes that are not UTF-8 replaced)."""
+    text = read_text(path, str(path), limit=LOG_LIMIT, what="log", errors="replace")
     out = []
     for n, raw in enumerate(text.splitlines(), 1):
         s = raw.strip().lstrip("\ufeff")
@@ -137,18 +147,18 @@ def _layout(rows: list[tuple[int, str, bool]], where: str) -> tuple[str | None, 
     body = [i for i, r in enumerate(rows) if not r[2]]
     if not body:
         raise InputError(f"{where}: no data rows")
-    first = rows[body[0]][1]
+    line, first = rows[body[0]][:2]
     sep = next((s for s in (",", ";", "\t") if s in first), None)
-    cells = _split(first, sep)
+    cells = _split(first, sep, f"{where}, line {line}")
     if not all(_number(c) is not None for c in cells):  # a header row
         if len(body) < 2:
             raise InputError(f"{where}: a header but no data rows")
-        ncols = len(_split(rows[body[1]][1], sep))
-        return sep, _split_header(first, sep, ncols), body[1]
+        ncols = len(_split(rows[body[1]][1], sep, f"{where}, line {rows[body[1]][0]}"))
+        return sep, _split_header(first, sep, ncols, f"{where}, line {line}"), body[1]
     start = body[0]
     if start > 0 and rows[start - 1][2]:  # a commented-out header just above the data
         text = rows[start - 1][1].lstrip("#%/; ")
-        cand = _split_header(text, sep, len(cells))
+        cand = _split_header(text, sep, len(cells), f"{where}, line {rows[start - 1][0]}")
         if len(cand) == len(cells) and not any(_number(c) is not None for c in cand):
             return sep, cand, start
     return sep, [], start
@@ -188,18 +198,20 @@ def read_log(path: str | Path, time_column: str | None = None,
     unit = units or (_detect_units(a_name) if header else "m")
     t_scale = next((f for w, f in _TIME_SCALE.items() if w in _unit_words(t_name)), 1.0)
     times, alts, skipped = [], [], 0
-    for _, line, comment in rows[start:]:
+    for n, line, comment in rows[start:]:
         if comment:
             continue
-        cells = _split(line, sep)
+        cells = _split(line, sep, f"{where}, line {n}")
         t = _number(cells[it]) if it < len(cells) else None
         a = _number(cells[ia]) if ia < len(cells) else None
         if t is None or a is None:
             skipped += 1
             continue
-        times.append(t * t_scale)
-        alts.append(a * LOG_UNITS[unit] - (site_altitude if reference == "sea-level" else 0.0))
+        times.append(plausible(f"{where}, line {n}: time", t * t_scale, "log time"))
+        alts.append(plausible(f"{where}, line {n}: altitude", a * LOG_UNITS[unit], "log altitude")
+                    - (site_altitude if reference == "sea-level" else 0.0))
     if not times:
-        raise InputError(f"{where}: no row has numbers in both the {t_name} and the {a_name} column")
+        raise InputError(f"{where}: no row has numbers in both the time column ({it + 1}) and the "
+                         f"altitude column ({ia + 1})")
     return FlightLog(time=np.array(times), altitude=np.array(alts), name=where, time_column=t_name,
                      altitude_column=a_name, units=unit, reference=reference, skipped=skipped)

@@ -18,6 +18,8 @@ import numpy as np
 from rocketperf.errors import InputError
 from rocketperf.io._text import Row, frozen_array, read_bytes, read_table_lines, two_column_rows
 from rocketperf.io.units import parse_number
+from rocketperf.models._checks import shown
+from rocketperf.models.limits import plausible
 
 __all__ = ["FORMATS", "MotorData", "read_csv_curve", "read_eng", "read_motor",
            "read_rse"]
@@ -65,6 +67,8 @@ def _curve(points: list[_Point], src: str) -> tuple[np.ndarray, np.ndarray]:
         if thrust < 0.0:
             raise InputError(f"{where}: thrust {thrust:g} is negative; "
                              "thrust must be >= 0 [N]")
+        plausible(f"{where}: time", time, "duration")
+        plausible(f"{where}: thrust", thrust, "thrust")
         if previous is not None and time <= previous[0]:
             raise InputError(f"{where}: time {time:g} is not after the previous "
                              f"time {previous[0]:g} ({previous[2]}); times must "
@@ -82,6 +86,8 @@ def _masses(prop: float | None, total: float | None, where: str) -> None:
     for label, value in (("propellant mass", prop), ("total mass", total)):
         if value is not None and value <= 0.0:
             raise InputError(f"{where}: {label} {value:g} kg must be > 0")
+        if value is not None:
+            plausible(f"{where}: {label}", value, "mass")
     if prop is not None and total is not None and prop > total:
         raise InputError(f"{where}: propellant mass {prop:g} kg exceeds the "
                          f"total mass {total:g} kg; it must be <= total mass")
@@ -114,11 +120,12 @@ class _EngBlock:
 
 def _eng_header(fields: list[str], where: str) -> _EngBlock:
     if len(fields) != 7:
-        raise InputError(f"{where}: header line has {len(fields)} fields "
-                         f"({' '.join(fields)!r}); expected 7: {_ENG_HEADER}")
+        raise InputError(f"{where}: header line has {len(fields)} fields; "
+                         f"expected 7: {_ENG_HEADER}")
     for label, text in (("diameter", fields[1]), ("length", fields[2])):
-        if parse_number(text, where, label) <= 0.0:
-            raise InputError(f"{where}: {label} {text!r} must be > 0 [mm]")
+        value = parse_number(text, where, label, echo=False)
+        if value <= 0.0:
+            raise InputError(f"{where}: {label} {value:g} must be > 0 [mm]")
     return _EngBlock(fields, where, [])
 
 
@@ -126,12 +133,12 @@ def _eng_point(fields: list[str], where: str, block: _EngBlock) -> _Point:
     if len(fields) != 2:
         hint = ""
         if len(fields) == 7:
-            hint = (f"; motor {block.header[0]!r} ({block.where}) must end "
+            hint = (f"; motor {shown(block.header[0])} ({block.where}) must end "
                     "with a zero-thrust point before the next header")
         raise InputError(f"{where}: data line has {len(fields)} fields; expected "
                          f"2: time [s] thrust [N]{hint}")
-    return (parse_number(fields[0], where, "time"),
-            parse_number(fields[1], where, "thrust"), where)
+    return (parse_number(fields[0], where, "time", echo=False),
+            parse_number(fields[1], where, "thrust", echo=False), where)
 
 
 def _eng_blocks(path: Path | str) -> list[_EngBlock]:
@@ -143,7 +150,7 @@ def _eng_blocks(path: Path | str) -> list[_EngBlock]:
         if block is None or block.ended:
             if block is not None and len(fields) == 2:
                 raise InputError(f"{where}: data point after the zero-thrust "
-                                 f"point that ended motor {block.header[0]!r}; "
+                                 f"point that ended motor {shown(block.header[0])}; "
                                  "expected a header line: " + _ENG_HEADER)
             blocks.append(_eng_header(fields, where))
             continue
@@ -155,17 +162,17 @@ def _eng_blocks(path: Path | str) -> list[_EngBlock]:
                          f"({_ENG_HEADER}) followed by 'time thrust' lines")
     last = blocks[-1]
     if not last.ended and any(p[1] > 0.0 for p in last.points):
-        raise InputError(f"{src}: motor {last.header[0]!r} "
+        raise InputError(f"{src}: motor {shown(last.header[0])} "
                          f"({last.where}) does not end with a zero-thrust "
                          "point; the last data point must have thrust 0")
     return blocks
 
 
 def _eng_motor(block: _EngBlock, src: str) -> MotorData:
-    prop = parse_number(block.header[4], block.where, "propellant mass")
-    total = parse_number(block.header[5], block.where, "total mass")
+    prop = parse_number(block.header[4], block.where, "propellant mass", echo=False)
+    total = parse_number(block.header[5], block.where, "total mass", echo=False)
     _masses(prop, total, block.where)
-    times, thrusts = _curve(block.points, f"{src}, motor {block.header[0]!r}")
+    times, thrusts = _curve(block.points, f"{src}, motor {shown(block.header[0])}")
     return MotorData(name=block.header[0], times=times, thrusts=thrusts,
                      propellant_mass=prop, total_mass=total)
 
@@ -205,7 +212,7 @@ def _xml_root(path: Path | str) -> ET.Element:
 
 def _grams(engine: ET.Element, key: str, where: str) -> float | None:
     text = engine.get(key)
-    return None if text is None else parse_number(text, where, f"{key} [g]") / 1000.0
+    return None if text is None else parse_number(text, where, f"{key} [g]", echo=False) / 1000.0
 
 
 def _rse_points(engine: ET.Element, where: str) -> list[_Point]:
@@ -216,7 +223,8 @@ def _rse_points(engine: ET.Element, where: str) -> list[_Point]:
         if t_text is None or f_text is None:
             raise InputError(f"{at}: missing attribute 't' or 'f'; expected "
                              "<eng-data t=\"time [s]\" f=\"thrust [N]\" .../>")
-        points.append((parse_number(t_text, at, "time t"), parse_number(f_text, at, "thrust f"), at))
+        points.append((parse_number(t_text, at, "time t", echo=False),
+                       parse_number(f_text, at, "thrust f", echo=False), at))
     if not points:
         raise InputError(f"{where}: no <data><eng-data t=... f=.../> points")
     return points
@@ -227,7 +235,7 @@ def _rse_motor(engine: ET.Element, index: int, src: str) -> MotorData:
     if not code:
         raise InputError(f"{src}, <engine> #{index}: missing attribute 'code' "
                          "(the motor designation)")
-    where = f"{src}, engine {code!r}"
+    where = f"{src}, engine {shown(code)}"
     prop, total = _grams(engine, "propWt", where), _grams(engine, "initWt", where)
     _masses(prop, total, where)
     times, thrusts = _curve(_rse_points(engine, where), where)

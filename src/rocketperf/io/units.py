@@ -15,7 +15,7 @@ import re
 from dataclasses import dataclass
 
 from rocketperf.errors import InputError
-from rocketperf.models._checks import finite
+from rocketperf.models._checks import finite, shown
 
 __all__ = ["UNITS", "Unit", "is_number", "parse_number", "parse_quantity", "units_of"]
 
@@ -108,7 +108,7 @@ def is_number(text: str) -> bool:
     return _NUMBER_RE.fullmatch(text.strip()) is not None
 
 
-def parse_number(text: str, where: str, what: str = "value") -> float:
+def parse_number(text: str, where: str, what: str = "value", *, echo: bool = True) -> float:
     """Parse a finite decimal number such as ``"4.5e-3"``.
 
     Parameters
@@ -119,6 +119,9 @@ def parse_number(text: str, where: str, what: str = "value") -> float:
         Location for messages, e.g. ``"motor.eng, line 7"``.
     what : str
         Name of the value for messages, e.g. ``"thrust"``.
+    echo : bool
+        Whether messages quote ``text`` (shortened); False for a cell of a file read by
+        path, whose content an error never shows (only the line and the column).
 
     Returns
     -------
@@ -131,15 +134,16 @@ def parse_number(text: str, where: str, what: str = "value") -> float:
         If the text is not a decimal number or is not finite.
     """
     stripped = text.strip()
+    quoted = f" {shown(text)}" if echo else ""
     if not is_number(stripped):
         if _NONFINITE_RE.fullmatch(stripped):
-            raise InputError(f"{where}: {what} {text!r} is not finite; "
+            raise InputError(f"{where}: {what}{quoted} is not finite; "
                              "expected a finite number")
-        raise InputError(f"{where}: {what} {text!r} is not a number; "
+        raise InputError(f"{where}: {what}{quoted} is not a number; "
                          "expected a decimal number such as 12.5 or 1e-3")
     value = float(stripped)
     if not math.isfinite(value):
-        raise InputError(f"{where}: {what} {text!r} is too large; "
+        raise InputError(f"{where}: {what}{quoted} is too large; "
                          "expected a finite number")
     return value
 
@@ -176,8 +180,8 @@ def _unit_error(name: str, text: str, kind: str, where: str) -> InputError:
     allowed = f"accepted {kind} units: {', '.join(units_of(kind))}"
     other = next((k for k in UNITS if _find(name, k) is not None), None)
     if other is None:
-        return InputError(f"{where}: unknown unit {name!r} in {text!r}; {allowed}")
-    return InputError(f"{where}: {name!r} in {text!r} is a {other} unit, "
+        return InputError(f"{where}: unknown unit {shown(name)} in {shown(text)}; {allowed}")
+    return InputError(f"{where}: {shown(name)} in {shown(text)} is a {other} unit, "
                       f"not a {kind} unit; {allowed}")
 
 
@@ -185,9 +189,9 @@ def _from_text(text: str, kind: str, where: str) -> float:
     match = _QUANTITY_RE.fullmatch(text)
     if match is None:
         if _NONFINITE_RE.match(text):
-            raise InputError(f"{where}: {text!r} is not finite; "
+            raise InputError(f"{where}: {shown(text)} is not finite; "
                              "expected a finite number")
-        raise InputError(f"{where}: {text!r} has no number; expected a number "
+        raise InputError(f"{where}: {shown(text)} has no number; expected a number "
                          f"and a {kind} unit, e.g. '12.5 {units_of(kind)[-1]}'")
     number = parse_number(match.group(1), where, kind)
     if not match.group(2):
@@ -234,7 +238,9 @@ def parse_quantity(value: object, kind: str, where: str) -> float:
         result = _from_text(value, kind, where)
     else:
         result = _from_number(value, kind, where)
+    if not math.isfinite(result):  # a finite number times its unit's factor, e.g. "1e308 km"
+        raise InputError(f"{where}: {shown(value)} is too large; expected a finite number")
     if kind == "temperature" and result < 0.0:
-        raise InputError(f"{where}: temperature {value!r} is below absolute "
+        raise InputError(f"{where}: temperature {shown(value)} is below absolute "
                          "zero; expected a temperature >= 0 K")
     return result

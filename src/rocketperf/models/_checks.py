@@ -23,32 +23,75 @@ def real(value: object) -> float | None:
         return -math.inf if value < 0 else math.inf
 
 
+#: Longest repr of a value that a message shows (longer ones are cut, see :func:`shown`).
+SHOWN_WIDTH = 60
+#: Digits of an integer that a message still writes out.
+_SHOWN_DIGITS = 20
+
+
+def shown(value: object) -> str:
+    """``repr(value)`` for a message, kept short.
+
+    An integer of more than 20 digits is described (``an integer of 400 digits``: Python
+    cannot even write out one of more than 4300), any other repr longer than
+    :data:`SHOWN_WIDTH` characters is cut with ``...``.
+    """
+    if isinstance(value, numbers.Integral) and not isinstance(value, bool):
+        big = int(value)
+        if abs(big) >= 10 ** _SHOWN_DIGITS:
+            sign = "a negative" if big < 0 else "an"
+            digits = str(len(str(abs(big)))) if big.bit_length() < 14_000 else "more than 4000"
+            return f"{sign} integer of {digits} digits"
+    try:
+        text = repr(value)
+    except ValueError:  # pragma: no cover - an object whose repr fails
+        text = f"<{type(value).__name__}>"
+    return text if len(text) <= SHOWN_WIDTH else text[:SHOWN_WIDTH - 3] + "..."
+
+
+class _Shown:
+    """Stands for a value in a message template: its ``{value!r}`` is :func:`shown`."""
+
+    def __init__(self, value: object) -> None:
+        self.value = value
+
+    def __repr__(self) -> str:
+        return shown(self.value)
+
+    __str__ = __repr__
+
+
 def finite(where: str, value: object, *, not_number: str = "expected a number, got {value!r}",
            not_finite: str = "must be a finite number, got {value!r}") -> float:
     """``value`` as a float; InputError unless it is a finite real number (see :func:`real`).
 
     The message is ``where: `` and ``not_number`` or ``not_finite``, in which ``{value!r}``
-    stands for the value (a caller that reads numbers its own way words them its own way).
+    stands for the value, shortened by :func:`shown` (a caller that reads numbers its own way
+    words them its own way).  An integer beyond the float range is "too large" whatever the
+    template.
     """
     x = real(value)
     if x is None:
-        raise InputError(f"{where}: " + not_number.format(value=value))
+        raise InputError(f"{where}: " + not_number.format(value=_Shown(value)))
     if not math.isfinite(x):
-        raise InputError(f"{where}: " + not_finite.format(value=value))
+        if isinstance(value, numbers.Integral):
+            raise InputError(f"{where}: {shown(value)} is too large; expected a finite number "
+                             f"(at most about 1.8e308)")
+        raise InputError(f"{where}: " + not_finite.format(value=_Shown(value)))
     return x
 
 
 def positive(where: str, value: float) -> float:
     x = finite(where, value)
     if x <= 0:
-        raise InputError(f"{where}: must be > 0, got {value!r}")
+        raise InputError(f"{where}: must be > 0, got {shown(value)}")
     return x
 
 
 def non_negative(where: str, value: float) -> float:
     x = finite(where, value)
     if x < 0:
-        raise InputError(f"{where}: must be >= 0, got {value!r}")
+        raise InputError(f"{where}: must be >= 0, got {shown(value)}")
     return x
 
 
@@ -56,5 +99,5 @@ def in_range(where: str, value: float, low: float, high: float, *, low_open: boo
     x = finite(where, value)
     if (x <= low if low_open else x < low) or x > high:
         bracket = "(" if low_open else "["
-        raise InputError(f"{where}: must be in {bracket}{low:g}, {high:g}], got {value!r}")
+        raise InputError(f"{where}: must be in {bracket}{low:g}, {high:g}], got {shown(value)}")
     return x

@@ -8,6 +8,7 @@ import numpy as np
 from rocketperf._jit import jit_inline
 from rocketperf.errors import InputError
 from rocketperf.models._checks import non_negative
+from rocketperf.models.limits import implausible_at, plausible
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -34,6 +35,9 @@ class DragProfile:
             raise InputError(f"{where}: Mach must increase, row {i + 1} (Mach {m[i]:g}) follows Mach {m[i - 1]:g}")
         if m[0] < 0 or np.any(off < 0) or np.any(on < 0):
             raise InputError(f"{where}: Mach and CD must be >= 0")
+        implausible_at(where, m, "Mach number", "Mach of row")
+        implausible_at(where, off, "drag coefficient", "CD of row")
+        implausible_at(where, on, "drag coefficient", "power-on CD of row")
         object.__setattr__(self, "mach", m)
         object.__setattr__(self, "cd", off)
         object.__setattr__(self, "cd_power_on", on)
@@ -46,7 +50,7 @@ class ConstantCD:
     cd: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "cd", non_negative("cd", self.cd))
+        object.__setattr__(self, "cd", plausible("cd", non_negative("cd", self.cd), "drag coefficient"))
 
 
 Aero = DragProfile | ConstantCD

@@ -12,6 +12,7 @@ import numpy as np
 from rocketperf._jit import jit_inline
 from rocketperf.errors import InputError
 from rocketperf.models._checks import positive
+from rocketperf.models.limits import implausible_at, plausible
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -39,6 +40,8 @@ class ThrustCurve:
             raise InputError(f"{where}: time must increase, point {i + 1} ({t[i]:g} s) follows {t[i - 1]:g} s")
         if t[0] < 0 or np.any(f < 0) or not np.any(f > 0):
             raise InputError(f"{where}: times must be >= 0 and thrusts >= 0 with at least one > 0")
+        implausible_at(where, t, "duration", "time of point")
+        implausible_at(where, f, "thrust", "thrust of point")
         if t[0] > 0:  # RASP convention: the curve rises from zero thrust at ignition
             t, f = np.concatenate(([0.0], t)), np.concatenate(([0.0], f))
         object.__setattr__(self, "times", t)
@@ -57,7 +60,7 @@ class ConstantThrust:
     thrust: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "thrust", positive("thrust", self.thrust))
+        object.__setattr__(self, "thrust", plausible("thrust", positive("thrust", self.thrust), "thrust"))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -67,7 +70,8 @@ class ThrustToWeight:
     ratio: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "ratio", positive("thrust_to_weight", self.ratio))
+        ratio = positive("thrust_to_weight", self.ratio)
+        object.__setattr__(self, "ratio", plausible("thrust_to_weight", ratio, "thrust-to-weight"))
 
 
 Propulsion = ThrustCurve | ConstantThrust | ThrustToWeight

@@ -5,9 +5,10 @@ from dataclasses import dataclass
 
 from rocketperf import constants as C
 from rocketperf.errors import InputError
-from rocketperf.models._checks import finite, in_range, non_negative, positive
+from rocketperf.models._checks import in_range, non_negative, positive
 from rocketperf.models.atmosphere import ATMOSPHERES
 from rocketperf.models.gravity import GRAVITY_MODELS
+from rocketperf.models.limits import plausible
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -33,9 +34,12 @@ class Site:
     latitude: float = 0.0
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "altitude", finite("site.altitude", self.altitude))
+        object.__setattr__(self, "altitude", plausible("site.altitude", self.altitude, "site altitude"))
         for key in ("temperature", "density", "sea_level_density", "scale_height"):
             object.__setattr__(self, key, positive(f"site.{key}", getattr(self, key)))
+        for key, quantity in (("temperature", "temperature"), ("density", "density"),
+                              ("sea_level_density", "density"), ("scale_height", "scale height")):
+            plausible(f"site.{key}", getattr(self, key), quantity)
         object.__setattr__(self, "latitude", in_range("site.latitude", self.latitude, -90, 90))
         if self.atmosphere not in ATMOSPHERES:
             raise InputError(f"site.atmosphere: unknown model {self.atmosphere!r}; "
@@ -64,8 +68,9 @@ class Launch:
     def __post_init__(self) -> None:
         object.__setattr__(self, "elevation",
                            in_range("launch.elevation", self.elevation, 0.0, 90.0, low_open=True))
-        for key in ("rail_length", "turn_altitude"):
-            object.__setattr__(self, key, non_negative(f"launch.{key}", getattr(self, key)))
+        for key, quantity in (("rail_length", "rail length"), ("turn_altitude", "altitude")):
+            value = non_negative(f"launch.{key}", getattr(self, key))
+            object.__setattr__(self, key, plausible(f"launch.{key}", value, quantity))
         object.__setattr__(self, "pitchover", in_range("launch.pitchover", self.pitchover, 0.0, 90.0))
         if self.pitchover >= self.elevation and self.pitchover > 0:
             raise InputError(f"launch.pitchover: must be less than the elevation "
@@ -91,9 +96,11 @@ class Planet:
     rotation_rate: float = 0.0
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "radius", positive("planet.radius", self.radius))
-        object.__setattr__(self, "g0", positive("planet.g0", self.g0))
-        object.__setattr__(self, "rotation_rate", finite("planet.rotation_rate", self.rotation_rate))
+        for key, quantity in (("radius", "planet radius"), ("g0", "g0")):
+            value = positive(f"planet.{key}", getattr(self, key))
+            object.__setattr__(self, key, plausible(f"planet.{key}", value, quantity))
+        object.__setattr__(self, "rotation_rate",
+                           plausible("planet.rotation_rate", self.rotation_rate, "rotation rate"))
         if self.gravity not in GRAVITY_MODELS:
             raise InputError(f"planet.gravity: unknown model {self.gravity!r}; "
                              f"choose one of {', '.join(GRAVITY_MODELS)}")
@@ -124,8 +131,10 @@ class InFlight:
     downrange: float = 0.0
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "speed", non_negative("start.speed", self.speed))
+        speed = non_negative("start.speed", self.speed)
+        object.__setattr__(self, "speed", plausible("start.speed", speed, "speed"))
         object.__setattr__(self, "flight_path_angle",
                            in_range("start.flight_path_angle", self.flight_path_angle, -90.0, 90.0))
-        object.__setattr__(self, "altitude", positive("start.altitude", self.altitude))
-        object.__setattr__(self, "downrange", finite("start.downrange", self.downrange))
+        altitude = positive("start.altitude", self.altitude)
+        object.__setattr__(self, "altitude", plausible("start.altitude", altitude, "altitude"))
+        object.__setattr__(self, "downrange", plausible("start.downrange", self.downrange, "distance"))

@@ -10,6 +10,7 @@ import numpy as np
 from rocketperf.errors import InputError
 from rocketperf.models._checks import non_negative, positive
 from rocketperf.models.aero import Aero, ConstantCD, DragProfile
+from rocketperf.models.limits import plausible
 from rocketperf.models.propulsion import (
     ConstantThrust,
     Propulsion,
@@ -17,6 +18,12 @@ from rocketperf.models.propulsion import (
     ThrustToWeight,
     curve_burn_time,
 )
+
+#: The quantity of :data:`rocketperf.models.limits.LIMITS` of each number of a :class:`Stage`.
+_STAGE_LIMITS = {"isp": "isp", "area": "area", "structure_mass": "structure mass",
+                 "propellant_mass": "mass", "payload_mass": "mass", "ignition_delay": "duration",
+                 "thrust_scale": "scale factor", "burn_time_scale": "scale factor",
+                 "cd_scale": "cd scale"}
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -55,11 +62,13 @@ class Stage:
             object.__setattr__(self, key, positive(f"{w}: {key}", getattr(self, key)))
         for key in ("payload_mass", "ignition_delay", "cd_scale"):
             object.__setattr__(self, key, non_negative(f"{w}: {key}", getattr(self, key)))
+        for key, quantity in _STAGE_LIMITS.items():
+            plausible(f"{w}: {key}", getattr(self, key), quantity)
 
     @staticmethod
     def area_from_diameter(diameter: float) -> float:
         """[m^2] frontal area of a body of ``diameter`` [m]."""
-        d = positive("diameter", diameter)
+        d = plausible("diameter", positive("diameter", diameter), "diameter")
         return pi * d * d / 4.0
 
 

@@ -16,7 +16,14 @@ whole flights:
    value reached.
 
 A kick whose flight never reaches final cutoff (it falls back before the last
-stage burns out) has no value; brackets never span such a point.
+stage burns out) has no value.  Should Brent's method land on such a kick inside
+a bracket (the kicks with a value need not form one interval: a coast can end
+on the ground for some kicks between two that reach cutoff), the bracket is
+scanned more finely for a sub-bracket whose ends both have values; a bracket
+without one yields no root.  The solution's flight is flown again with the
+caller's settings: when those end it before final cutoff (``until = "apogee"``
+with a cutoff after apogee, a shorter ``max_time``) the solver says so
+(:class:`InputError`), never with a traceback.
 
 Of several kicks that meet the target the smallest is returned (the gentlest
 turn, with the most lofted ascent); the others are listed in
@@ -134,6 +141,19 @@ def _bounds(bounds: tuple[float, float] | None, launch: Launch) -> tuple[float, 
     return lo, hi
 
 
+class _NoValue(Exception):
+    """Brent's method reached a kick whose flight does not reach final cutoff."""
+
+    def __init__(self, kick: float) -> None:
+        super().__init__(kick)
+        self.kick = kick
+
+
+#: Points of the finer scan of a bracket in which Brent's method met a kick without a value,
+#: and how many times a bracket is scanned again so (each time within a sub-bracket).
+_RESCAN_POINTS, _RESCAN_DEPTH = 9, 3
+
+
 class _Objective:
     """achieved - target as a function of the kick [deg]; remembers every flight's value."""
 
@@ -159,10 +179,10 @@ class _Objective:
         return self.seen[kick]
 
     def strict(self, kick: float) -> float:
-        """For brentq: brackets never span a kick without a value."""
+        """For brentq: the value of ``kick``; :class:`_NoValue` for a kick without one."""
         f = self(kick)
-        if f is None:  # pragma: no cover - brackets lie between kicks with values
-            raise RuntimeError(f"kick {kick:g} deg: the flight did not reach final cutoff")
+        if f is None:
+            raise _NoValue(kick)
         return f
 
     def best(self) -> tuple[float | None, float | None]:
@@ -209,6 +229,46 @@ def _refine(obj: _Objective, grid: np.ndarray, vals: list[float | None]) -> list
         return []
     a, b = sorted((float(grid[i]), float(res.x)))
     return [(a, b)]
+
+
+def _root(obj: _Objective, a: float, b: float, xtol: float, depth: int = 0) -> float | None:
+    """The kick in the bracket ``[a, b]`` that meets the target, or None.
+
+    A bracket in which Brent's method meets a kick without a value is scanned at
+    :data:`_RESCAN_POINTS` kicks and each sub-bracket with values at both ends is solved in
+    turn (at most :data:`_RESCAN_DEPTH` times deep): the first root found is returned.
+    """
+    if a == b:
+        return a
+    try:
+        return float(brentq(obj.strict, a, b, xtol=xtol))
+    except _NoValue:
+        if depth >= _RESCAN_DEPTH:
+            return None
+    grid = np.linspace(a, b, _RESCAN_POINTS)
+    vals = [obj(k) for k in grid]
+    for lo, hi in _brackets(grid, vals):
+        root = _root(obj, float(lo), float(hi), xtol, depth + 1)
+        if root is not None:
+            return root
+    return None
+
+
+def _final_flight(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings: Settings,
+                  kick: float, goal: _Goal) -> tuple[Flight, Orbit, float]:
+    """The flight of the solution, flown with the caller's settings, its orbit and achieved value.
+
+    InputError when those settings end the flight before final cutoff (the search flew every
+    kick to final cutoff, ``until = "burnout"``).
+    """
+    flight = simulate(vehicle, site, dataclasses.replace(launch, pitchover=kick), planet, settings)
+    achieved = goal.measure(flight, len(vehicle.stages))
+    if flight.orbit is None or achieved is None:
+        raise InputError(f"kick: the flight with the pitchover found ({kick:.6g} deg) ends at "
+                         f"t = {flight.final.time:.6g} s, before final cutoff, with the given settings "
+                         f"(until = {settings.until}, max_time = {settings.max_time:g} s); fly it to "
+                         f"final cutoff (until = burnout, orbit or impact)")
+    return flight, flight.orbit, achieved
 
 
 def _no_solution(obj: _Objective, goal: _Goal, lo: float, hi: float) -> NoSolution:
@@ -264,14 +324,11 @@ def solve_pitchover(vehicle: Vehicle, site: Site | None = None, launch: Launch |
     grid = np.linspace(lo, hi, max(2, math.ceil((hi - lo) / scan_step) + 1))
     vals = [obj(k) for k in grid]
     brackets = _brackets(grid, vals) or _refine(obj, grid, vals)
-    if not brackets:
+    found = [_root(obj, float(a), float(b), xtol) for a, b in brackets]
+    roots = tuple(sorted(r for r in found if r is not None))
+    if not roots:
         raise _no_solution(obj, goal, lo, hi)
-    roots = tuple(sorted(a if a == b else float(brentq(obj.strict, a, b, xtol=xtol))
-                         for a, b in brackets))
     kick = min(roots[0], obj.top)
-    flight = simulate(vehicle, site, dataclasses.replace(launch, pitchover=kick), planet, settings)
-    achieved = goal.measure(flight, len(vehicle.stages))
-    if flight.orbit is None or achieved is None:  # pragma: no cover - same cutoff as the search
-        raise RuntimeError("kick: the solution's flight did not reach final cutoff")
-    return KickResult(pitchover=kick, orbit=flight.orbit, flight=flight,
+    flight, orbit, achieved = _final_flight(vehicle, site, launch, planet, settings, kick, goal)
+    return KickResult(pitchover=kick, orbit=orbit, flight=flight,
                       evaluations=len(obj.seen) + 1, roots=roots, achieved=achieved)

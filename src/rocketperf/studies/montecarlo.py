@@ -8,12 +8,15 @@ summary (no time series), so memory grows by a few numbers a flight.
 from __future__ import annotations
 
 import difflib
+import math
 import multiprocessing as mp
+import numbers
 import os
+import signal
 import time
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from multiprocessing.context import BaseContext
 from typing import Any
 
@@ -21,13 +24,19 @@ import numpy as np
 
 from rocketperf.constants import R_AIR
 from rocketperf.errors import InputError
-from rocketperf.flight import APOGEE, BURNOUT, IMPACT, NO_LIFTOFF, OK, STEP_LIMIT
-from rocketperf.models._checks import finite
+from rocketperf.flight import APOGEE, BURNOUT, IMPACT, OK, STEP_LIMIT
+from rocketperf.models._checks import finite, shown
 from rocketperf.models.site import Launch, Planet, Site
 from rocketperf.models.vehicle import Vehicle
-from rocketperf.pack import pack
 from rocketperf.settings import Settings
-from rocketperf.simulation import cutoff_orbit, run_packed
+from rocketperf.simulation import (
+    FlightError,
+    PreflightError,
+    check_liftoff,
+    cutoff_orbit,
+    preflight,
+    run_packed,
+)
 
 STAGE_KEYS = ("structure_mass", "propellant_mass", "payload_mass", "isp", "ignition_delay",
               "thrust_scale", "burn_time_scale", "cd_scale")
@@ -37,6 +46,18 @@ OTHER_KEYS = ("launch.elevation", "launch.rail_length", "launch.turn_altitude",
 RESULTS = ("apogee", "apogee_time", "max_speed", "max_mach", "max_dynamic_pressure",
            "impact_downrange", "perigee_altitude")
 PERCENTILES = (1, 5, 50, 95, 99)
+#: The most flights a worker is sent at once: small enough that Ctrl-C, which lets the running
+#: chunks finish, stops a study within a fraction of a second.
+CHUNK = 100
+#: Kinds of failed flight besides those of the checks of every run (simulation.TIPS_OVER,
+#: simulation.DOES_NOT_LIFT_OFF): a sampled input that a model refuses, and the run's own ends.
+BAD_INPUT = "sampled input out of range"
+STEP_LIMIT_REACHED = "step limit reached"
+STEP_UNDERFLOW = "step size underflow"
+#: Example messages kept for each kind of failure (:meth:`MonteCarlo.failure_examples`).
+EXAMPLES = 3
+#: Seeds accepted: numpy's SeedSequence takes any non-negative integer; 128 bits are its pool.
+SEED_LIMIT = 2 ** 128
 
 
 @dataclass(frozen=True)
@@ -48,12 +69,20 @@ class Dispersion:
     kind: str
     a: float
     b: float = 0.0
+    where: str = field(default="", compare=False)  # for messages: the file and the dispersion
 
     def draw(self, rng: np.random.Generator, nominal: float, n: int) -> np.ndarray:
-        if self.kind == "uniform":
-            return rng.uniform(self.a, self.b, n)
-        sigma = self.a if self.kind == "normal" else abs(nominal) * self.a / 100.0
-        return nominal + sigma * rng.standard_normal(n)
+        """``n`` samples; InputError when the spread is so wide that they overflow."""
+        with np.errstate(over="ignore", invalid="ignore"):
+            if self.kind == "uniform":
+                x = rng.uniform(self.a, self.b, n)
+            else:
+                sigma = self.a if self.kind == "normal" else abs(nominal) * self.a / 100.0
+                x = nominal + sigma * rng.standard_normal(n)
+        if not np.all(np.isfinite(x)):
+            raise InputError(f"{self.where or f'dispersion {self.name!r}'}: the spread is too wide: the "
+                             f"sampled values overflow")
+        return x
 
 
 def _known_names(n_stages: int) -> list[str]:
@@ -87,12 +116,15 @@ def parse_dispersions(table: Mapping[str, Any], n_stages: int, where: str) -> li
             a = _number(f"{at}, key {next(iter(keys))}", next(iter(spec.values())))
             if a < 0:
                 raise InputError(f"{at}: the standard deviation must be >= 0, got {a:g}")
-            out.append(Dispersion(name, kind, a))
+            out.append(Dispersion(name, kind, a, where=at))
         elif keys == {"low", "high"}:
             lo, hi = _number(f"{at}, key low", spec["low"]), _number(f"{at}, key high", spec["high"])
             if not lo <= hi:
                 raise InputError(f"{at}: low ({lo:g}) must not exceed high ({hi:g})")
-            out.append(Dispersion(name, "uniform", lo, hi))
+            if not math.isfinite(hi - lo):  # numpy cannot draw from a range wider than a float
+                raise InputError(f"{at}: the range from low ({lo:g}) to high ({hi:g}) is too wide: "
+                                 f"high - low overflows")
+            out.append(Dispersion(name, "uniform", lo, hi, where=at))
         else:
             raise InputError(f"{at}: give exactly one of sigma, sigma_percent, or low and high; "
                              f"got {', '.join(sorted(keys)) or 'nothing'}")
@@ -147,13 +179,30 @@ def sample(base: Base, dispersions: Iterable[Dispersion], n: int, seed: int | No
     return {dp.name: dp.draw(rng, base.nominal(dp.name), n) for dp in dispersions}
 
 
-def fly_one(base: Base) -> tuple[np.ndarray, str]:
-    """The :data:`RESULTS` of one flight, and "" or the reason it failed."""
+@dataclass(frozen=True)
+class Failure:
+    """Why one flight failed: ``kind`` groups it (a few words), ``message`` tells it in full."""
+
+    kind: str
+    message: str
+
+
+def fly_one(base: Base) -> tuple[np.ndarray, Failure | None]:
+    """The :data:`RESULTS` of one flight, and None or why it failed.
+
+    The flight goes through the checks of every run (:func:`rocketperf.simulation.preflight`,
+    :func:`~rocketperf.simulation.check_liftoff`), as ``fly`` does; a sampled input that a
+    model refuses (a negative mass) is a failure of kind :data:`BAD_INPUT`.
+    """
     row = np.full(len(RESULTS), np.nan)
-    pk = pack(base.vehicle, base.site, base.launch, base.planet, base.settings)
-    _, _, _, _, E, stats, _, status = run_packed(pk, base.settings)
-    if status == NO_LIFTOFF:
-        return row, "the vehicle does not lift off"
+    try:
+        pk = preflight(base.vehicle, base.site, base.launch, base.planet, base.settings)
+        _, _, _, _, E, stats, _, status = run_packed(pk, base.settings)
+        check_liftoff(base.vehicle.name, status, E, stats)
+    except (PreflightError, FlightError) as exc:
+        return row, Failure(exc.kind, str(exc))
+    except InputError as exc:
+        return row, Failure(BAD_INPUT, str(exc))
     ap = E[E[:, 0] == APOGEE]
     if len(ap):
         best = ap[np.argmax(ap[:, 6])]
@@ -166,8 +215,12 @@ def fly_one(base: Base) -> tuple[np.ndarray, str]:
     if len(cut) and base.planet.mu > 0:
         row[6] = cutoff_orbit(pk.P, cut[0, 6], cut[0, 4], cut[0, 5]).perigee_altitude
     if status == STEP_LIMIT:
-        return row, "step limit reached"
-    return row, "" if status == OK else "adaptive step size underflow"
+        return row, Failure(STEP_LIMIT_REACHED, f"stopped after {base.settings.max_steps} steps at "
+                                                f"t = {stats[13]:.6g} s")
+    if status != OK:
+        return row, Failure(STEP_UNDERFLOW, f"the adaptive step size fell below 1e-12 s at "
+                                            f"t = {stats[13]:.6g} s")
+    return row, None
 
 
 # The study being flown: set in this process for one job, in each worker process by
@@ -178,6 +231,13 @@ _JOB: dict[str, Any] = {}
 def _start_worker(base: Base, samples: dict[str, np.ndarray]) -> None:
     """Initializer of a worker process: the study whose chunks it flies."""
     _JOB.update(base=base, samples=samples)
+
+
+def _start_pool_worker(base: Base, samples: dict[str, np.ndarray]) -> None:
+    """Initializer of a pool's worker: Ctrl-C is the parent's to handle (it cancels the pool),
+    so a worker ignores SIGINT instead of printing its own traceback."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _start_worker(base, samples)
 
 
 def worker_context() -> BaseContext:
@@ -195,16 +255,16 @@ def worker_context() -> BaseContext:
     return mp.get_context("spawn")
 
 
-def _run_chunk(bounds: tuple[int, int]) -> tuple[int, np.ndarray, list[str]]:
+def _run_chunk(bounds: tuple[int, int]) -> tuple[int, np.ndarray, list[Failure | None]]:
     lo, hi = bounds
     base, samples = _JOB["base"], _JOB["samples"]
     rows = np.full((hi - lo, len(RESULTS)), np.nan)
-    why = [""] * (hi - lo)
+    why: list[Failure | None] = [None] * (hi - lo)
     for j, i in enumerate(range(lo, hi)):
         try:
             rows[j], why[j] = fly_one(base.with_values({k: float(v[i]) for k, v in samples.items()}))
         except InputError as exc:  # a sampled input out of range, e.g. a negative mass
-            why[j] = str(exc)
+            why[j] = Failure(BAD_INPUT, str(exc))
     return lo, rows, why
 
 
@@ -218,16 +278,29 @@ class MonteCarlo:
     wall_time: float
     inputs: dict[str, np.ndarray]
     results: np.ndarray  # (n, len(RESULTS)); NaN where a flight has no such value
-    failures: tuple[str, ...]  # "" for a good flight
+    failures: tuple[str, ...]  # the message of each failed flight; "" for a good flight
+    failure_kinds: tuple[str, ...] = ()  # the kind of each failed flight (Failure.kind); ""
 
     def column(self, name: str) -> np.ndarray:
         return self.results[:, RESULTS.index(name)]
 
+    def _kinds(self) -> tuple[str, ...]:
+        return self.failure_kinds or self.failures
+
     def failed(self) -> dict[str, int]:
+        """Failed flights by kind (``"does not lift off": 12``), the most frequent first."""
         out: dict[str, int] = {}
-        for why in self.failures:
-            if why:
-                out[why] = out.get(why, 0) + 1
+        for kind in self._kinds():
+            if kind:
+                out[kind] = out.get(kind, 0) + 1
+        return dict(sorted(out.items(), key=lambda item: -item[1]))
+
+    def failure_examples(self, count: int = EXAMPLES) -> dict[str, list[str]]:
+        """Up to ``count`` different messages of each kind of :meth:`failed`, as they came."""
+        out: dict[str, list[str]] = {kind: [] for kind in self.failed()}
+        for kind, message in zip(self._kinds(), self.failures, strict=True):
+            if kind and len(out[kind]) < count and message not in out[kind]:
+                out[kind].append(message)
         return out
 
     def statistics(self) -> dict[str, dict[str, float] | None]:
@@ -249,7 +322,8 @@ class MonteCarlo:
         return {"n": self.n, "seed": self.seed, "jobs": self.jobs, "wall_time": self.wall_time,
                 "flights_per_second": self.n / self.wall_time if self.wall_time > 0 else None,
                 "dispersed": list(self.inputs), "statistics": self.statistics(),
-                "failed": sum(self.failed().values()), "failures": self.failed()}
+                "failed": sum(self.failed().values()), "failures": self.failed(),
+                "failure_examples": self.failure_examples()}
 
 
 def run_montecarlo(base: Base, dispersions: list[Dispersion], n: int, seed: int | None = None,
@@ -258,13 +332,14 @@ def run_montecarlo(base: Base, dispersions: list[Dispersion], n: int, seed: int 
     """Fly ``n`` dispersed flights on ``jobs`` processes (default: all cores)."""
     if n < 1:
         raise InputError(f"-n: the number of flights must be >= 1, got {n}")
+    _check_seed(seed)
     base = replace(base, settings=replace(base.settings, record=False))
     jobs = max(1, min(jobs or os.cpu_count() or 1, n))
     t0 = time.perf_counter()
     samples = sample(base, dispersions, n, seed)
     results = np.full((n, len(RESULTS)), np.nan)
-    failures = [""] * n
-    size = max(1, min(500, n // (8 * jobs) or 1))
+    failures: list[Failure | None] = [None] * n
+    size = max(1, min(CHUNK, n // (8 * jobs) or 1))
     chunks = [(lo, min(n, lo + size)) for lo in range(0, n, size)]
     done = 0
     for lo, rows, why in _map(chunks, jobs, base, samples):
@@ -274,11 +349,22 @@ def run_montecarlo(base: Base, dispersions: list[Dispersion], n: int, seed: int 
         if progress:
             progress(done, n)
     return MonteCarlo(n=n, seed=seed, jobs=jobs, wall_time=time.perf_counter() - t0, inputs=samples,
-                      results=results, failures=tuple(failures))
+                      results=results, failures=tuple(f.message if f else "" for f in failures),
+                      failure_kinds=tuple(f.kind if f else "" for f in failures))
+
+
+def _check_seed(seed: object) -> None:
+    """InputError unless ``seed`` is None or a whole number in [0, :data:`SEED_LIMIT`)."""
+    if seed is None:
+        return
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
+        raise InputError(f"--seed: expected a whole number, got {shown(seed)}")
+    if not 0 <= int(seed) < SEED_LIMIT:
+        raise InputError(f"--seed: must be in [0, 2**128), got {shown(seed)}")
 
 
 def _map(chunks: list[tuple[int, int]], jobs: int, base: Base,
-         samples: dict[str, np.ndarray]) -> Iterator[tuple[int, np.ndarray, list[str]]]:
+         samples: dict[str, np.ndarray]) -> Iterator[tuple[int, np.ndarray, list[Failure | None]]]:
     """The chunks flown, in this process (one job) or on ``jobs`` workers, as they finish."""
     if jobs == 1:
         _start_worker(base, samples)
@@ -287,7 +373,7 @@ def _map(chunks: list[tuple[int, int]], jobs: int, base: Base,
         finally:
             _JOB.clear()
         return
-    with ProcessPoolExecutor(jobs, mp_context=worker_context(), initializer=_start_worker,
+    with ProcessPoolExecutor(jobs, mp_context=worker_context(), initializer=_start_pool_worker,
                              initargs=(base, samples)) as pool:
         futures = [pool.submit(_run_chunk, c) for c in chunks]
         try:
