@@ -49,8 +49,18 @@ import pytest
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
-from rocketperf import (ConstantCD, ConstantThrust, InputError, Launch, Planet, Settings, Site, Stage,
-                        ThrustToWeight, Vehicle)
+from rocketperf import (
+    ConstantCD,
+    ConstantThrust,
+    InputError,
+    Launch,
+    Planet,
+    Settings,
+    Site,
+    Stage,
+    ThrustToWeight,
+    Vehicle,
+)
 from rocketperf.result import Flight
 from rocketperf.simulation import FlightError, simulate
 

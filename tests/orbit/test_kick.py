@@ -13,7 +13,8 @@ import math
 import pytest
 
 from rocketperf import InputError, Launch, Settings, cli, simulate
-from rocketperf.io.config import RunConfig, load_vehicle
+from rocketperf.io.config import PRESETS_DIR, RunConfig, load_vehicle
+from rocketperf.studies import kick as kick_module
 from rocketperf.studies.kick import KickResult, NoSolution, solve_pitchover
 
 KM = 1e3
@@ -133,3 +134,47 @@ def test_a_target_between_scan_points_is_still_found(preset):
     res = solve_pitchover(preset.vehicle, preset.site, preset.launch, preset.planet, preset.settings,
                           target_perigee=200 * KM, scan_step=5.0)
     assert res.orbit.perigee_altitude == pytest.approx(200 * KM, abs=1 * KM)
+
+
+# ----------------------------------------------------------------------------- issue 16
+
+def test_settings_that_end_the_solution_before_cutoff_are_one_line(tmp_path, kick_cli, capsys):
+    # a cutoff after the apogee (a descending flight-path angle at cutoff) with until = "apogee":
+    # the search flies every kick to cutoff, the solution's own flight stops at apogee.  It was
+    # a RuntimeError traceback ("the solution's flight did not reach final cutoff").
+    text = (PRESETS_DIR / "small-launcher.toml").read_text(encoding="utf-8")
+    path = tmp_path / "apogee.toml"
+    path.write_text(text + '\n[simulation]\nuntil = "apogee"\n', encoding="utf-8")
+    assert kick_cli(["kick", str(path), "--target-angle", "-10"]) == 2
+    captured = capsys.readouterr()
+    lines = captured.err.splitlines()
+    assert len(lines) == 1 and lines[0].startswith("rocketperf: error: kick: the flight with the pitchover")
+    assert "until = apogee" in lines[0] and captured.out == ""
+
+
+class _Holed:
+    """A stand-in objective: ``kick - 3`` up to 3.5 deg, 0.5 beyond, no value on (8, 9) deg.
+
+    Brent's method on [0, 10] steps first to the secant point 8.57 deg, which has no value;
+    the bracket is then scanned more finely and solved on a sub-bracket with values."""
+
+    def __call__(self, kick: float) -> float | None:
+        if 8.0 < kick < 9.0:
+            return None
+        return kick - 3.0 if kick <= 3.5 else 0.5
+
+    def strict(self, kick: float) -> float:
+        f = self(kick)
+        if f is None:
+            raise kick_module._NoValue(kick)
+        return f
+
+
+def test_a_kick_without_a_value_inside_a_bracket_is_stepped_around():
+    assert kick_module._root(_Holed(), 0.0, 10.0, 1e-9) == pytest.approx(3.0, abs=1e-8)
+
+    class Nowhere(_Holed):  # no sub-bracket with values at both ends: no root, no traceback
+        def __call__(self, kick: float) -> float | None:
+            return None if 0.0 < kick < 10.0 else (-1.0 if kick == 0.0 else 1.0)
+
+    assert kick_module._root(Nowhere(), 0.0, 10.0, 1e-9) is None

@@ -87,10 +87,10 @@ non_negative = _number(0.0, low_ok=True)
 
 
 def whole_number(low: int, high: int | None = None) -> Callable[[str], int]:
-    """An argparse type: a whole number >= ``low`` (and <= ``high``; at most 20 digits)."""
+    """An argparse type: a whole number >= ``low`` (and <= ``high``; at most 40 digits)."""
     def parse(text: str) -> int:
         try:
-            value = int(text) if len(text.strip()) <= 20 else None
+            value = int(text) if len(text.strip()) <= 40 else None
         except ValueError:
             value = None
         if value is None:

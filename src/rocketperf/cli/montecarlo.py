@@ -15,7 +15,6 @@ from rocketperf.cli._common import (
     emit_json,
     json_parent,
     load_run,
-    non_negative_int,
     plot_parent,
     positive_int,
     simulation_parent,
@@ -27,9 +26,10 @@ from rocketperf.errors import InputError
 from rocketperf.io.config import RunConfig
 from rocketperf.io.files import read_toml
 from rocketperf.report import montecarlo_csv, montecarlo_table
+from rocketperf.studies.montecarlo import SEED_LIMIT
 
 if TYPE_CHECKING:
-    from rocketperf.studies.montecarlo import Dispersion
+    from rocketperf.studies.montecarlo import Dispersion, MonteCarlo
 
 
 def _arguments(parser: argparse.ArgumentParser) -> None:
@@ -37,8 +37,9 @@ def _arguments(parser: argparse.ArgumentParser) -> None:
                         help=f"number of flights (default 1000, at most {MAX_FLIGHTS:,})")
     parser.add_argument("--dispersions", type=Path, metavar="FILE",
                         help="TOML file of dispersions (default: the vehicle file's [dispersions])")
-    parser.add_argument("--seed", type=non_negative_int, help="random seed, a whole number >= 0: the same "
-                                                              "seed gives the same flights")
+    parser.add_argument("--seed", type=whole_number(0, SEED_LIMIT - 1), metavar="SEED",
+                        help="random seed, a whole number from 0 to 2^128 - 1: the same seed gives "
+                             "the same flights")
     parser.add_argument("--jobs", type=positive_int, help=f"worker processes (default and most: the "
                                                           f"{CORES} cores)")
     parser.add_argument("--csv", type=Path, metavar="PATH", help="one row per flight: inputs and results")
@@ -93,6 +94,16 @@ class _Progress:
         sys.stderr.flush()
 
 
+def _failures(mc: MonteCarlo) -> str:
+    """``failed: N``, then each kind with its count and a few of its messages."""
+    failed, examples = mc.failed(), mc.failure_examples()
+    lines = [f"failed: {sum(failed.values())}"]
+    for kind, count in failed.items():
+        lines.append(f"  {kind}: {count}")
+        lines += [f"    e.g. {message}" for message in examples.get(kind, [])]
+    return "\n".join(lines)
+
+
 def study(args: argparse.Namespace, cfg: RunConfig) -> int:
     """The Monte Carlo study of ``cfg`` with the options of ``args``; prints it."""
     from rocketperf.studies.montecarlo import PERCENTILES, RESULTS, Base, run_montecarlo
@@ -113,12 +124,11 @@ def study(args: argparse.Namespace, cfg: RunConfig) -> int:
         summary: dict[str, Any] = {"name": cfg.vehicle.name, **mc.as_dict()}
         emit_json(summary)
         return 0
-    failed = mc.failed()
     emit("\n".join([f"{cfg.vehicle.name}: {mc.n} flights in {mc.wall_time:.2f} s "
                     f"({mc.n / mc.wall_time:,.0f} flights/s, {mc.jobs} jobs, seed {mc.seed})",
                     "dispersed: " + ", ".join(d.name for d in dispersions),
                     montecarlo_table(mc, PERCENTILES),
-                    f"failed: {sum(failed.values())}" + "".join(f"\n  {k}: {v}" for k, v in failed.items())]),
+                    _failures(mc)]),
          outputs)
     return 0
 

@@ -21,7 +21,9 @@ from rocketperf.io.dragfiles import read_drag
 from rocketperf.io.files import printable, read_toml
 from rocketperf.io.motors import MotorData, read_motor
 from rocketperf.io.schema import SECTIONS, STAGE_ONE_OF, TABLES, TOP_KEYS, check_keys, convert, suggestion
+from rocketperf.models._checks import shown
 from rocketperf.models.aero import Aero, ConstantCD, DragProfile
+from rocketperf.models.limits import plausible
 from rocketperf.models.propulsion import ConstantThrust, Propulsion, ThrustCurve, ThrustToWeight
 from rocketperf.models.site import Launch, Planet, Site
 from rocketperf.models.vehicle import Stage, Vehicle
@@ -117,7 +119,7 @@ def _read_toml(path: Path, label: str) -> dict[str, Any]:
 def _table(doc: Mapping[str, Any], name: str, src: _Source) -> dict[str, Any]:
     value = doc.get(name, {})
     if not isinstance(value, dict):
-        raise InputError(f"{src.at('', name)}: expected a table [{name}], got {value!r}")
+        raise InputError(f"{src.at('', name)}: expected a table [{name}], got {shown(value)}")
     return value
 
 
@@ -149,6 +151,7 @@ def _site(doc: Mapping[str, Any], src: _Source) -> Site:
         pressure = values.pop("pressure")
         if pressure <= 0:
             raise InputError(f"{src.at('site', 'pressure')}: must be > 0, got {pressure:g} Pa")
+        plausible(src.at("site", "pressure"), pressure, "pressure")
         temperature = values.get("temperature", _default(Site, "temperature"))
         values["density"] = pressure / (R_AIR * temperature)
     return _model(Site, src.at("site"), SECTIONS["site"], **values)
@@ -164,7 +167,7 @@ def _stage_tables(doc: Mapping[str, Any], src: _Source) -> list[dict[str, Any]]:
         raise InputError(f"{where}: expected an array of tables [[stage]] (one per stage, "
                          f"bottom first), got a single table [stage]; write [[stage]]")
     if not isinstance(stages, list) or not stages or not all(isinstance(s, dict) for s in stages):
-        raise InputError(f"{where}: expected one or more [[stage]] tables, got {stages!r}")
+        raise InputError(f"{where}: expected one or more [[stage]] tables, got {shown(stages)}")
     return stages
 
 

@@ -13,7 +13,7 @@ from collections.abc import Callable, Iterable, Mapping
 
 from rocketperf.errors import InputError
 from rocketperf.io.units import parse_number, parse_quantity
-from rocketperf.models._checks import finite
+from rocketperf.models._checks import finite, shown
 
 __all__ = ["NUMBER", "PATH", "SECTIONS", "STAGE_ONE_OF", "TABLES", "TEXT", "TOP_KEYS",
            "check_keys", "convert", "suggestion"]
@@ -57,7 +57,7 @@ STAGE_ONE_OF: tuple[tuple[str, ...], ...] = (
 
 def _text(value: object, where: str) -> str:
     if not isinstance(value, str) or not value.strip():
-        raise InputError(f"{where}: expected a non-empty string, got {value!r}")
+        raise InputError(f"{where}: expected a non-empty string, got {shown(value)}")
     return value.strip()
 
 

@@ -39,6 +39,7 @@ from typing import Any
 import numpy as np
 
 from rocketperf.errors import InputError
+from rocketperf.models.limits import implausible_at
 from rocketperf.result import Flight
 
 
@@ -74,6 +75,8 @@ class FlightLog:
                              f"got {t.size} and {a.size}")
         if not (np.all(np.isfinite(t)) and np.all(np.isfinite(a))):
             raise InputError(f"{self.name}: time and altitude must be finite numbers")
+        implausible_at(self.name, t, "log time", "time of sample")
+        implausible_at(self.name, a, "log altitude", "altitude of sample")
         back = np.nonzero(np.diff(t) < 0)[0]
         if len(back):
             i = int(back[0]) + 1

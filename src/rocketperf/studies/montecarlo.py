@@ -102,14 +102,14 @@ def parse_dispersions(table: Mapping[str, Any], n_stages: int, where: str) -> li
     known = _known_names(n_stages)
     out = []
     for name, spec in table.items():
-        at = f"{where}, dispersion {name!r}"
+        at = f"{where}, dispersion {shown(name)}"
         if name not in known:
             near = difflib.get_close_matches(name, known, n=1)
             hint = f"; did you mean {near[0]!r}?" if near else ""
             raise InputError(f"{at}: unknown input{hint} Allowed: stage.N.<{'|'.join(STAGE_KEYS)}>, "
                              f"{', '.join(OTHER_KEYS)}")
         if not isinstance(spec, Mapping):
-            raise InputError(f"{at}: expected a table like {{ sigma = 1.0 }}, got {spec!r}")
+            raise InputError(f"{at}: expected a table like {{ sigma = 1.0 }}, got {shown(spec)}")
         keys = set(spec)
         if keys == {"sigma"} or keys == {"sigma_percent"}:
             kind = "normal" if "sigma" in keys else "percent"
