@@ -176,6 +176,9 @@ def test_a_closed_stdout_ends_quietly():
     assert proc.returncode == 141 and err == b"", err
 
 
+@pytest.mark.skipif(os.environ.get("NUMBA_DISABLE_JIT") == "1",
+                    reason="the bound is for the compiled core: with the JIT off (make coverage) a "
+                           "chunk of 100 flights takes tens of seconds to finish")
 @pytest.mark.parametrize("jobs", ["1", "2"])
 def test_ctrl_c_during_montecarlo_ends_cleanly(tmp_path, jobs):
     """SIGINT: "rocketperf: interrupted", status 130, no traceback, nothing written, and soon: in

@@ -26,7 +26,7 @@ from rocketperf.errors import InputError
 from rocketperf.io.config import RunConfig
 from rocketperf.io.files import read_toml
 from rocketperf.report import montecarlo_csv, montecarlo_table
-from rocketperf.studies.montecarlo import SEED_LIMIT
+from rocketperf.studies import SEED_LIMIT
 
 if TYPE_CHECKING:
     from rocketperf.studies.montecarlo import Dispersion, MonteCarlo

@@ -10,6 +10,11 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
+#: Seeds a study accepts: numpy's SeedSequence takes any non-negative integer; 128 bits are its
+#: pool.  Here (not in .montecarlo) so that the command line can bound --seed without importing
+#: the study.
+SEED_LIMIT = 2 ** 128
+
 #: Public name -> module that defines it.
 _EXPORTS = {
     "Burn": "handcalc", "Estimate": "handcalc", "HandCalc": "handcalc", "StageEstimate": "handcalc",

@@ -37,6 +37,7 @@ from rocketperf.simulation import (
     preflight,
     run_packed,
 )
+from rocketperf.studies import SEED_LIMIT
 
 STAGE_KEYS = ("structure_mass", "propellant_mass", "payload_mass", "isp", "ignition_delay",
               "thrust_scale", "burn_time_scale", "cd_scale")
@@ -56,8 +57,6 @@ STEP_LIMIT_REACHED = "step limit reached"
 STEP_UNDERFLOW = "step size underflow"
 #: Example messages kept for each kind of failure (:meth:`MonteCarlo.failure_examples`).
 EXAMPLES = 3
-#: Seeds accepted: numpy's SeedSequence takes any non-negative integer; 128 bits are its pool.
-SEED_LIMIT = 2 ** 128
 
 
 @dataclass(frozen=True)
