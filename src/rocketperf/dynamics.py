@@ -31,7 +31,8 @@ P_START, P_V0, P_GAM0, P_H0, P_X0 = 18, 19, 20, 21, 22  # optional start in flig
 P_SIZE = 23
 # Mode vector md: what the vehicle is doing (owned by the flight driver).
 M_PHASE, M_STAGE, M_BURNING, M_TIGN, M_SEG = 0, 1, 2, 3, 4
-M_SIZE = 5
+M_TAIL = 5  # 1 when the body points against the motion (a vertical flight falling back after apogee)
+M_SIZE = 6
 # Stage table S (curve and drag scales are already applied to CT/CF/DOFF/DON/S_CD).
 S_ISP, S_AREA, S_M0, S_MDRY, S_THRUST, S_CV0, S_CVN, S_DR0, S_DRN, S_CD, S_DELAY, S_TBURN = range(12)
 S_DRSTEP = 12  # Mach spacing of a uniform drag table (0: not uniform)
@@ -104,6 +105,8 @@ def rates(t: float, y: Array, dy: Array, args: Args) -> None:
     r_site = P[P_RADIUS] + P[P_SITE_ALT]
     r = r_site + h
     sg, cg = math.sin(gam), math.cos(gam)
+    if md[M_TAIL] > 0.5:
+        T = -T  # the body points up while it falls back: thrust brakes the fall
     dy[1] = (T - D) / m - g * sg  # Eq. 3.1
     if phase == RAIL or abs(v) < V_HOLD or abs(cg) < VERTICAL:
         dy[2] = 0.0

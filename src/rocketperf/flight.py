@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from rocketperf._jit import Args, Array, jit
+from rocketperf._signals import CHECK_EVERY, call_int, call_void
 from rocketperf.dynamics import (
     FREE,
     M_BURNING,
@@ -22,6 +23,7 @@ from rocketperf.dynamics import (
     M_SEG,
     M_SIZE,
     M_STAGE,
+    M_TAIL,
     M_TIGN,
     P_ELEV,
     P_G0,
@@ -49,6 +51,7 @@ from rocketperf.dynamics import (
     S_DELAY,
     S_M0,
     S_TBURN,
+    VERTICAL,
     forces,
     rates,
     thrust,
@@ -65,7 +68,7 @@ EVENT_NAMES = ("liftoff", "rail_exit", "turn", "burnout", "separation", "ignitio
 # --until codes (rocketperf.settings.Until).
 UNTIL_APOGEE, UNTIL_BURNOUT, UNTIL_ORBIT = int(Until.APOGEE), int(Until.BURNOUT), int(Until.ORBIT)
 # Status codes.
-OK, NO_LIFTOFF, STEP_LIMIT, STEP_UNDERFLOW = 0, 1, 2, 3
+OK, NO_LIFTOFF, STEP_LIMIT, STEP_UNDERFLOW, INTERRUPTED, DIVERGED = 0, 1, 2, 3, 4, 5
 # Columns of the auxiliary record.
 AUX_NAMES = ("mach", "dynamic_pressure", "thrust", "drag", "acceleration", "density")
 #: Event times are located to this many seconds.
@@ -135,7 +138,8 @@ def _locate(ev: int, g_lo: float, g_hi: float, h: float, t: float, y: Array, arg
 
 # Flight status vector fs (owned by :func:`fly`, changed by the handlers below).
 F_RAIL, F_TURN, F_APOGEE, F_ORBIT, F_BP, F_TBO, F_TIGN_NEXT, F_STOP, F_STATUS, F_NEV = range(10)
-F_SIZE = 10
+F_STRIDE, F_SKIP = 10, 11  # the record keeps every F_STRIDE-th point (doubled when it is full)
+F_SIZE = 12
 
 
 @jit
@@ -172,8 +176,44 @@ def _zero_length_phases(t: float, y: Array, fs: Array, E: Array, args: Args) -> 
 
 
 @jit
-def _on_state_event(ev: int, t: float, y: Array, fs: Array, E: Array, md: Array, P: Array) -> None:
+def _diverged(y: Array, v_max: float) -> bool:
+    """A state no flight can reach: speed beyond ``v_max``, no mass, or a number that is not
+    finite (NaN fails every comparison)."""
+    return not (abs(y[1]) <= v_max and y[0] > 0.0 and math.isfinite(y[2] + y[3] + y[4]))
+
+
+@jit
+def _upright(y: Array, md: Array) -> bool:
+    """A vertical flight whose speed went through zero from below (a stage that fired while it
+    fell back braked it and climbs again) is written with a positive speed again: the angle
+    flips (-90 -> +90 deg) and so does which way the body points.  True when it flipped."""
+    if y[1] >= 0.0 or md[M_PHASE] != FREE or abs(math.cos(y[2])) >= VERTICAL:
+        return False
+    y[1] = -y[1]
+    y[2] = -y[2]
+    md[M_TAIL] = 1.0 - md[M_TAIL]
+    return True
+
+
+@jit
+def _release_at_rest(t: float, y: Array, fs: Array, E: Array, md: Array, args: Args) -> None:
+    """An apogee off the rail while the angle is still held (the turn altitude is above it): the
+    vehicle is at rest, so it moves off along its acceleration (thrust along the held direction,
+    gravity down; straight down without thrust), and the free flight begins there."""
+    T, _, _, _, _, g = forces(t, y, args)
+    a_up = T / y[0] * math.sin(y[2]) - g
+    a_along = T / y[0] * math.cos(y[2])
+    y[1] = 0.0
+    y[2] = math.atan2(a_up, a_along)
+    fs[F_TURN] = 1.0
+    md[M_PHASE] = FREE
+    _record_event(E, fs, TURN, 0, t, y)
+
+
+@jit
+def _on_state_event(ev: int, t: float, y: Array, fs: Array, E: Array, md: Array, args: Args) -> None:
     """Apply state event ``ev`` found at (t, y)."""
+    P = args[1]
     if ev == LIFTOFF:
         md[M_PHASE] = RAIL
         _record_event(E, fs, LIFTOFF, 0, t, y)
@@ -185,10 +225,13 @@ def _on_state_event(ev: int, t: float, y: Array, fs: Array, E: Array, md: Array,
     elif ev == APOGEE:
         fs[F_APOGEE] = 1.0
         _record_event(E, fs, APOGEE, 0, t, y)
-        if math.sin(y[2]) > 0.5:  # a vertical flight: the speed went through zero
+        if md[M_PHASE] == RAIL and fs[F_RAIL] > 0.5 and abs(math.cos(y[2])) >= VERTICAL:
+            _release_at_rest(t, y, fs, E, md, args)
+        elif math.sin(y[2]) > 0.5:  # a vertical flight: the speed went through zero
             y[1] = abs(y[1])
             y[2] = -y[2]
             md[M_PHASE] = FREE
+            md[M_TAIL] = 1.0 - md[M_TAIL]  # it falls back tail first
         if int(P[P_UNTIL]) == UNTIL_APOGEE:
             fs[F_STOP] = 1.0
     else:
@@ -285,9 +328,14 @@ def _aux(t: float, y: Array, f: Array, args: Args, out: Array) -> None:
 
 
 @jit
-def _track(t: float, y: Array, f: Array, args: Args, aux: Array, stats: Array, record: bool, RT: Array,
-           RY: Array, RX: Array, RK: Array, nrec: int) -> tuple[Array, Array, Array, Array, int]:
-    """Update the maxima with the point (t, y) and append it to the record."""
+def _track(t: float, y: Array, f: Array, args: Args, aux: Array, stats: Array, record: int, RT: Array,
+           RY: Array, RX: Array, RK: Array, nrec: int, fs: Array) -> tuple[Array, Array, Array, Array, int]:
+    """Update the maxima with the point (t, y) and append it to the record.
+
+    The record holds at most ``record`` points (0: none): when it is full, every other point is
+    dropped and from then on only every other point is kept, so its memory stays flat however
+    long the run; the maxima and the events see every point.
+    """
     _aux(t, y, f, args, aux)
     if y[1] > stats[1]:
         stats[0], stats[1] = t, y[1]
@@ -297,17 +345,27 @@ def _track(t: float, y: Array, f: Array, args: Args, aux: Array, stats: Array, r
         stats[4], stats[5] = t, aux[1]
     if abs(aux[4]) > abs(stats[7]):
         stats[6], stats[7] = t, aux[4]
-    if record:
-        RT = _grow(RT, nrec)
-        RY = _grow(RY, nrec)
-        RX = _grow(RX, nrec)
-        RK = _grow(RK, nrec)
-        RT[nrec] = t
-        RY[nrec] = y
-        RX[nrec] = aux
-        RK[nrec] = args[0][M_STAGE]
-        nrec += 1
-    return RT, RY, RX, RK, nrec
+    if record == 0:
+        return RT, RY, RX, RK, nrec
+    fs[F_SKIP] += 1.0
+    if fs[F_SKIP] < fs[F_STRIDE]:
+        return RT, RY, RX, RK, nrec
+    fs[F_SKIP] = 0.0
+    if nrec >= record:
+        half = (nrec + 1) // 2
+        for i in range(half):
+            RT[i], RY[i], RX[i], RK[i] = RT[2 * i], RY[2 * i], RX[2 * i], RK[2 * i]
+        nrec = half
+        fs[F_STRIDE] *= 2.0
+    RT = _grow(RT, nrec)
+    RY = _grow(RY, nrec)
+    RX = _grow(RX, nrec)
+    RK = _grow(RK, nrec)
+    RT[nrec] = t
+    RY[nrec] = y
+    RX[nrec] = aux
+    RK[nrec] = args[0][M_STAGE]
+    return RT, RY, RX, RK, nrec + 1
 
 
 @jit
@@ -334,6 +392,18 @@ def _first_event(t: float, y: Array, hs: float, y_new: Array, fs: Array, args: A
             tau = _locate(ev, g_lo, g_hi, hs, t, y, args, A, b, c, K, K0, tmp, y_ev)
             if tau < first_tau:
                 first_ev, first_tau = ev, tau
+    if first_ev == APOGEE and phase == RAIL:
+        # A climb that crossed the rail's end or the turn altitude and came back below it within
+        # one step shows no change of sign at the step's ends: look at the apogee itself.
+        K[0, :] = K0
+        rk_step(args, t, y, first_tau, A, b, c, K, tmp, y_ev)
+        for ev in (RAIL_EXIT, TURN):
+            if not _active(ev, phase, fs[F_RAIL] > 0.5, fs[F_TURN] > 0.5, False, False):
+                continue
+            g_lo = _event_value(ev, t, y, args)
+            g_hi = _event_value(ev, t + first_tau, y_ev, args)
+            if g_lo <= 0.0 < g_hi:
+                return ev, _locate(ev, g_lo, g_hi, first_tau, t, y, args, A, b, c, K, K0, tmp, y_ev)
     return first_ev, first_tau
 
 
@@ -371,8 +441,9 @@ def _accepted_step(t: float, y: Array, h: float, t_s: float, args: Args, A: Arra
 @jit
 def fly(A: Array, b: Array, c: Array, e: Array, e3: Array, adaptive: bool, error_order: int, h0: float,
         h_max: float, rtol: float, atol: float, orbit_rtol: float, orbit_atol: float, max_steps: int,
-        record: bool, P: Array, S: Array, CT: Array, CF: Array, DM: Array, DOFF: Array, DON: Array,
-        LAY: Array) -> tuple[Array, Array, Array, Array, Array, Array, Array, int]:
+        record: int, P: Array, S: Array, CT: Array, CF: Array, DM: Array, DOFF: Array, DON: Array,
+        LAY: Array, v_max: float, check_signals: int,
+        clear_error: int) -> tuple[Array, Array, Array, Array, Array, Array, Array, int]:
     """Fly one trajectory.
 
     Returns ``(T, Y, X, K, E, stats, counts, status)``: record times, states,
@@ -380,6 +451,11 @@ def fly(A: Array, b: Array, c: Array, e: Array, e3: Array, adaptive: bool, error
     the event table (kind, stage (1-based, 0 = none), t, m, v, gamma, h, x),
     maxima ``[t, value] x (speed, mach, q, acceleration)``, the final state and time,
     counts ``(rhs evaluations, steps, rejected)`` and a status code.
+
+    ``record`` is the most points the record keeps (0: none, events and maxima only);
+    ``v_max`` [m/s] a speed no flight of this vehicle can reach (beyond it the integration has
+    diverged: status DIVERGED); ``check_signals`` and ``clear_error`` the addresses of CPython's
+    ``PyErr_CheckSignals`` and ``PyErr_Clear`` (0: no check; :mod:`rocketperf._signals`).
     """
     s = b.shape[0]
     md = np.zeros(M_SIZE)
@@ -388,7 +464,8 @@ def fly(A: Array, b: Array, c: Array, e: Array, e3: Array, adaptive: bool, error
     K = np.zeros((s + 1, 5))
     K0, tmp, y_new, y_ev, aux = np.zeros(5), np.zeros(5), np.zeros(5), np.zeros(5), np.zeros(6)
     E = np.zeros((64, 8))
-    cap = 1024 if record else 1
+    cap = min(1024, record) if record else 1
+    fs[F_STRIDE] = 1.0
     RT, RY, RX, RK = np.zeros(cap), np.zeros((cap, 5)), np.zeros((cap, 6)), np.zeros(cap)
     nrec = 0
     stats, counts = np.zeros(14), np.zeros(3)
@@ -408,7 +485,7 @@ def fly(A: Array, b: Array, c: Array, e: Array, e3: Array, adaptive: bool, error
             rates(t, y, K0, args)
             counts[0] += 1
             changed = False
-            RT, RY, RX, RK, nrec = _track(t, y, K0, args, aux, stats, record, RT, RY, RX, RK, nrec)
+            RT, RY, RX, RK, nrec = _track(t, y, K0, args, aux, stats, record, RT, RY, RX, RK, nrec, fs)
         if fs[F_STOP] > 0.5:
             break
         if counts[1] >= max_steps:
@@ -424,19 +501,33 @@ def fly(A: Array, b: Array, c: Array, e: Array, e3: Array, adaptive: bool, error
             fs[F_STATUS] = STEP_UNDERFLOW
             break
         counts[1] += 1
+        if check_signals != 0 and counts[1] % CHECK_EVERY == 0 and call_int(check_signals) != 0:
+            call_void(clear_error)  # simulate() raises KeyboardInterrupt in Python
+            fs[F_STATUS] = INTERRUPTED
+            break
         ev, tau = _first_event(t, y, hs, y_new, fs, args, A, b, c, K, K0, tmp, y_ev)
         if ev >= 0:  # restart from the event, just past its root
             K[0, :] = K0
             rk_step(args, t, y, tau, A, b, c, K, tmp, y_ev)
             t = t + tau
             y[:] = y_ev
-            _on_state_event(ev, t, y, fs, E, md, P)
+            if _diverged(y, v_max):
+                fs[F_STATUS] = DIVERGED
+                break
+            _on_state_event(ev, t, y, fs, E, md, args)
             changed = True
             continue
+        if _diverged(y_new, v_max):  # (a step's end past an event is not the flight: checked after it)
+            fs[F_STATUS] = DIVERGED
+            break
         t = t_s if hit else t + hs
         y[:] = y_new
         K0[:] = K[s]
-        RT, RY, RX, RK, nrec = _track(t, y, K0, args, aux, stats, record, RT, RY, RX, RK, nrec)
+        flipped = _upright(y, md)
+        if flipped:
+            rates(t, y, K0, args)  # the same motion, written the other way round
+            counts[0] += 1
+        RT, RY, RX, RK, nrec = _track(t, y, K0, args, aux, stats, record, RT, RY, RX, RK, nrec, fs)
         if hit:
             changed = _on_scheduled(kind_s, t, y, fs, E, md, P, S)
     stats[8:13] = y

@@ -28,6 +28,10 @@ class Packed:
     DON: np.ndarray
     LAY: np.ndarray
     warnings: tuple[str, ...]
+    #: [m/s] a speed no flight of this vehicle can reach: twice the sum of the stages' ideal
+    #: delta-v (Tsiolkovsky with all the propellant), the escape speed from the site, the start
+    #: speed and the ground's rotation.  A faster state means the integration diverged.
+    v_max: float = math.inf
 
 
 def _label(i: int, stage: Stage) -> str:
@@ -104,4 +108,14 @@ def pack(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings:
         LAY = np.zeros((1, 4))
     return Packed(P=P, S=S, CT=_cat([c[0] for c in curves]), CF=_cat([c[1] for c in curves]),
                   DM=_cat([t[0] for t in tables]), DOFF=_cat([t[1] for t in tables]),
-                  DON=_cat([t[2] for t in tables]), LAY=LAY, warnings=tuple(warn))
+                  DON=_cat([t[2] for t in tables]), LAY=LAY, warnings=tuple(warn),
+                  v_max=_speed_bound(vehicle, site, planet, start))
+
+
+def _speed_bound(vehicle: Vehicle, site: Site, planet: Planet, start: InFlight | None) -> float:
+    """[m/s] :attr:`Packed.v_max`."""
+    ideal = sum(st.isp * planet.g0 * math.log(m / (m - st.propellant_mass))
+                for st, m in zip(vehicle.stages, vehicle.ignition_masses(), strict=True))
+    r = planet.radius + site.altitude
+    escape = math.sqrt(2.0 * planet.mu / r)
+    return 2.0 * (ideal + escape + abs(planet.rotation_rate) * r + (start.speed if start else 0.0))

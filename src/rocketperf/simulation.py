@@ -5,8 +5,18 @@ import numpy as np
 
 from rocketperf import dynamics as d
 from rocketperf._jit import Array
+from rocketperf._signals import CHECK_SIGNALS, CLEAR_ERROR
 from rocketperf.errors import InputError
-from rocketperf.flight import EVENT_NAMES, NO_LIFTOFF, OK, STEP_LIMIT, fly
+from rocketperf.flight import (
+    DIVERGED,
+    EVENT_NAMES,
+    INTERRUPTED,
+    NO_LIFTOFF,
+    OK,
+    STEP_LIMIT,
+    STEP_UNDERFLOW,
+    fly,
+)
 from rocketperf.integrate.tableaux import get_method
 from rocketperf.models.orbit import ECC, ENERGY, PERIOD, R_APOGEE, R_PERIGEE, SMA, elements
 from rocketperf.models.site import InFlight, Launch, Planet, Site
@@ -19,6 +29,8 @@ from rocketperf.settings import Settings
 #: :attr:`PreflightError.kind`): a few words each, by which a study groups its failed flights.
 TIPS_OVER = "tips over at launch"
 DOES_NOT_LIFT_OFF = "does not lift off"
+DIVERGED_KIND = "integration diverged"
+STEP_UNDERFLOW_KIND = "step size underflow"
 
 
 class FlightError(RuntimeError):
@@ -40,14 +52,25 @@ class PreflightError(InputError):
         self.kind = kind
 
 
-def run_packed(pk: Packed, settings: Settings) -> tuple[Array, Array, Array, Array, Array, Array, Array, int]:
-    """Call the compiled core on packed arrays; returns its raw tuple."""
+#: The most points a flight's time series keeps (about 21 MB): a longer run keeps every other
+#: point, then every fourth, ... (the events and maxima see every step).
+MAX_RECORD = 200_000
+
+
+def run_packed(pk: Packed, settings: Settings,
+               signals: bool = True) -> tuple[Array, Array, Array, Array, Array, Array, Array, int]:
+    """Call the compiled core on packed arrays; returns its raw tuple.
+
+    ``signals``: the core checks for Ctrl-C now and then (:mod:`rocketperf._signals`); False
+    where the flight runs in a thread that does not hold the interpreter.
+    """
     tab = get_method(settings.method)
     return fly(tab.A, tab.b, tab.c, tab.e, tab.e3, tab.adaptive, tab.error_order,
                settings.step if not tab.adaptive else min(settings.step, 1e-3), settings.max_step,
                settings.rtol, settings.atol, settings.orbit_rtol, settings.orbit_atol,
-               settings.max_steps, settings.record,
-               pk.P, pk.S, pk.CT, pk.CF, pk.DM, pk.DOFF, pk.DON, pk.LAY)
+               settings.max_steps, MAX_RECORD if settings.record else 0,
+               pk.P, pk.S, pk.CT, pk.CF, pk.DM, pk.DOFF, pk.DON, pk.LAY, pk.v_max,
+               CHECK_SIGNALS if signals else 0, CLEAR_ERROR if signals else 0)
 
 
 def _event(row: np.ndarray) -> Event:
@@ -127,6 +150,15 @@ def check_liftoff(name: str, status: int, E: Array, stats: Array, start: InFligh
     ``stats`` are the events and statistics of the compiled core, ``start`` the start in flight
     (which needs no liftoff).
     """
+    if status == INTERRUPTED:
+        raise KeyboardInterrupt
+    if status == DIVERGED:
+        raise FlightError(f"{name}: the integration diverged at t = {stats[13]:.6g} s (a speed beyond what "
+                          f"the propulsion can give, or a number that is not finite); use a smaller "
+                          f"step or tighter tolerances", DIVERGED_KIND)
+    if status == STEP_UNDERFLOW and start is None and not np.any(E[:, 0] == EVENT_NAMES.index("liftoff")):
+        raise FlightError(f"{name}: the adaptive step size fell below 1e-12 s at t = {stats[13]:.6g} s, "
+                          f"before liftoff; loosen rtol/atol", STEP_UNDERFLOW_KIND)
     if status == NO_LIFTOFF:
         raise FlightError(f"{name}: the thrust of stage 1 never exceeds the weight along the "
                           f"rail; the vehicle does not lift off", DOES_NOT_LIFT_OFF)

@@ -1,0 +1,95 @@
+"""No silent nonsense from the core (issue 16): held apogees, divergence, braking burns after a
+vertical apogee, Ctrl-C in a long compiled flight, memory flat in run length."""
+from __future__ import annotations
+
+import math
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+from support import G0, stage, vertical_closed_form
+
+from rocketperf import ConstantCD, FlightError, Launch, Planet, Settings, Site, Stage, Vehicle, simulate
+from rocketperf import simulation as sim
+from rocketperf.io.config import load_vehicle
+from rocketperf.models.propulsion import ThrustToWeight
+
+
+def test_a_turn_crossed_twice_in_one_step_is_found():
+    """One long adaptive step climbed through the turn altitude, over the apogee and back below
+    it: the turn must still happen at the turn altitude, and the flight go on to impact."""
+    st = Stage(isp=447.17, area=0.0814, structure_mass=102.18, propellant_mass=4.087, payload_mass=102.18,
+               propulsion=ThrustToWeight(ratio=1.89), aero=ConstantCD(cd=0.0))
+    f = simulate(Vehicle(name="v", stages=(st,)), Site(),
+                 Launch(elevation=5.936, rail_length=1.02, turn_altitude=214.25), Planet(), Settings())
+    turn = f.find("turn")[0]
+    assert turn.altitude == pytest.approx(214.25, abs=1e-6)  # the input
+    assert f.events[-1].kind == "impact" and f.warnings == ()
+
+
+def test_an_apogee_below_the_turn_altitude_falls_straight_down():
+    """Turn altitude above the apogee: at the apogee the vehicle is at rest and, without thrust,
+    its acceleration is gravity alone, so it moves off straight down (-90 deg) to impact."""
+    v = Vehicle(name="v", stages=(stage(cd=0.3),))
+    f = simulate(v, Site(), Launch(elevation=80.0, rail_length=5.0, turn_altitude=1e6), Planet(), Settings())
+    kinds = [e.kind for e in f.events]
+    assert kinds[-3:] == ["apogee", "turn", "impact"] and f.warnings == ()
+    assert f.find("turn")[0].flight_path_angle == pytest.approx(-math.pi / 2, abs=1e-12)
+    assert f.impact is not None and f.impact.altitude == pytest.approx(0.0, abs=1e-6)
+
+
+def test_a_stage_fired_while_falling_back_brakes_the_fall():
+    """Vertical, vacuum, uniform gravity: stage 2 ignites 35 s after stage 1's burnout, after the
+    apogee. Its thrust points up (the body does not turn round), so at its burnout the vehicle
+    climbs at v_bo1 - 35 g + c ln(m0/mf) - g t_b2 (Tsiolkovsky, constant g)."""
+    s1 = stage(propellant=10.6, structure=24.0)
+    s2 = stage(propellant=10.6, structure=24.0, payload=5.0, delay=35.0)
+    f = simulate(Vehicle(name="v", stages=(s1, s2)), Site(), Launch(elevation=90.0),
+                 Planet(gravity="uniform"), Settings(rtol=1e-10, atol=1e-10))
+    m0_1, m0_2 = 24.0 + 10.6 + 24.0 + 10.6 + 5.0, 24.0 + 10.6 + 5.0
+    one = vertical_closed_form(4690.0, 197.0, m0_1, m0_1 - 10.6, G0)
+    c = 197.0 * G0
+    tb2 = 10.6 * c / 4690.0
+    climb = one["vbo"] - 35.0 * G0 + c * math.log(m0_2 / (m0_2 - 10.6)) - G0 * tb2
+    bo2 = f.find("burnout", 2)[0]
+    assert climb > 0 and bo2.speed == pytest.approx(climb, rel=1e-7)
+    assert bo2.flight_path_angle == pytest.approx(math.pi / 2)
+
+
+def test_a_divergent_fixed_step_run_is_an_error():
+    """The issue's case: rrc-2018 with RK4 at 1000 s steps reported an apogee of -1.97e13 m."""
+    cfg = load_vehicle("rrc-2018")
+    with pytest.raises(FlightError, match="diverged") as err:
+        simulate(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, Settings(method="rk4", step=1000.0))
+    assert err.value.kind == sim.DIVERGED_KIND
+
+
+def test_the_record_stays_bounded(monkeypatch):
+    """A run of 80,000 steps kept in at most MAX_RECORD points, every other one dropped when full;
+    the events (not decimated) are those of the same run with the whole record."""
+    v = Vehicle(name="v", stages=(stage(cd=0.3),))
+    run = (v, Site(), Launch(elevation=90.0), Planet(), Settings(method="rk4", step=1e-3))
+    whole = simulate(*run)
+    monkeypatch.setattr(sim, "MAX_RECORD", 1000)
+    short = simulate(*run)
+    assert len(whole.time) > 50_000 and 500 <= len(short.time) <= 1000
+    assert np.all(np.diff(short.time) > 0) and short.time[0] == 0.0
+    assert [(e.kind, e.time, e.altitude) for e in short.events] == \
+        [(e.kind, e.time, e.altitude) for e in whole.events]
+
+
+def test_ctrl_c_stops_a_long_compiled_flight():
+    """20 million fixed steps (tens of seconds): SIGINT ends it within a second or so."""
+    proc = subprocess.Popen([sys.executable, "-m", "rocketperf", "fly", "small-launcher", "--method", "rk4",
+                             "--step", "1e-4", "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+    time.sleep(10.0)  # start-up, then well inside the flight
+    proc.send_signal(signal.SIGINT)
+    t0 = time.perf_counter()
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130 and out == "" and "Traceback" not in err
+    assert err.strip().splitlines()[-1] == "rocketperf: interrupted"
+    assert time.perf_counter() - t0 < 3.0  # a check every 1000 steps: milliseconds; 3 s for a loaded machine
