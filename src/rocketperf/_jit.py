@@ -1,28 +1,83 @@
-"""The one numba decorator of the package.
+"""The one numba decorator of the package, its disk cache, and two calls into the C API.
 
-``cache=True`` keeps the compiled code on disk (the first run compiles for
-about 15 s, later runs load it in a fraction of a second); ``error_model="numpy"``
-lets a division by zero give inf/nan instead of a Python exception check on
-every division.  Nothing in the core divides by zero on purpose: the guards
-are explicit.  The small functions of the right-hand side use ``jit_inline``:
-inlined at numba-IR level into :func:`rocketperf.dynamics.rates`, which made a
-flight 1.75x faster (0.77 -> 0.44 ms for rrc-2018, see docs/performance.md).
+``cache=True`` keeps the compiled code on disk (the first run compiles for about a minute,
+later runs load it in a fraction of a second); ``error_model="numpy"`` lets a division by zero
+give inf/nan instead of a Python exception check on every division.  Nothing in the core
+divides by zero on purpose: the guards are explicit.  The small functions of the right-hand
+side and of the Runge-Kutta step use ``jit_inline``: inlined at numba-IR level into the flight
+driver, so that no array crosses a function call in the inner loop (numba increfs and decrefs
+every array argument of a call; see docs/performance.md).
+
+**The cache is keyed on the core's source.**  numba checks a cached function against its own
+file's time stamp only, so an edit of a function that another module's compiled function
+inlined (a model, the right-hand side) would run stale physics.  :class:`_SourceKeyed` makes
+the key of every cached function of this package a SHA-256 of all the compiled core's source
+files (:data:`CORE_SOURCES`): an edit of any of them recompiles everything.
+
+**Ctrl-C.**  A compiled flight holds the interpreter; :func:`call_int` and :func:`call_void`
+call a C function by its address, so that the core can call ``PyErr_CheckSignals`` now and then
+(:data:`CHECK_SIGNALS`) and stop when a signal handler raised (see :mod:`rocketperf.flight`).
 """
 from __future__ import annotations
 
+import ctypes
+import hashlib
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any, TypeAlias, TypeVar, cast
 
 import numpy as np
 import numpy.typing as npt
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.core import caching
+from numba.extending import intrinsic, overload
 
 #: What the compiled functions take and return, for the type checker (numba types them itself).
 Array: TypeAlias = npt.NDArray[np.float64]
-#: The run's constants as the right-hand side receives them (see rocketperf.dynamics).
-Args: TypeAlias = tuple[Array, ...]
 
 F = TypeVar("F", bound=Callable[..., Any])
+
+_PACKAGE = Path(__file__).resolve().parent
+#: The files whose code is compiled into the flight core (inlined into one another).
+CORE_SOURCES: tuple[Path, ...] = tuple(sorted(
+    [_PACKAGE / "_jit.py", _PACKAGE / "dynamics.py", _PACKAGE / "flight.py",
+     *(_PACKAGE / "integrate").glob("*.py"), *(_PACKAGE / "models").glob("*.py")]))
+
+
+def source_hash(paths: tuple[Path, ...] = CORE_SOURCES) -> str:
+    """SHA-256 over the names and contents of ``paths``."""
+    digest = hashlib.sha256()
+    for p in paths:
+        digest.update(p.name.encode())
+        digest.update(p.read_bytes() if p.is_file() else b"")
+    return digest.hexdigest()
+
+
+#: The cache key of this installation's core.
+CORE_HASH = source_hash()
+
+
+class _SourceKeyed:
+    """Mixin: a numba cache locator of this package's functions keyed on :data:`CORE_HASH`."""
+
+    def get_source_stamp(self) -> Any:
+        return ("rocketperf-core", CORE_HASH)
+
+    @classmethod
+    def from_function(cls, py_func: Any, py_file: str) -> Any:
+        if not str(Path(py_file).resolve()).startswith(str(_PACKAGE)):
+            return None
+        return super().from_function(py_func, py_file)  # type: ignore[misc]
+
+
+# numba's own order: a NUMBA_CACHE_DIR given by the user, __pycache__ beside the source, then a
+# per-user folder where the package's folder is read-only; each of them keyed on the hash.
+_LOCATORS = [type(f"SourceKeyed{base.__name__}", (_SourceKeyed, base), {})
+             for base in (caching.UserProvidedCacheLocator, caching.InTreeCacheLocator,
+                          caching.UserWideCacheLocator)]
+for _cls in reversed(_LOCATORS):
+    caching.CacheImpl._locator_classes.insert(0, _cls)
 
 _JIT = njit(cache=True, error_model="numpy")
 _JIT_INLINE = njit(cache=True, error_model="numpy", inline="always")
@@ -34,5 +89,54 @@ def jit(func: F) -> F:
 
 
 def jit_inline(func: F) -> F:
-    """:func:`jit`, for the small functions of the right-hand side: inlined into their callers."""
+    """:func:`jit`, for the small functions of the inner loop: inlined into their callers."""
     return cast(F, _JIT_INLINE(func))
+
+
+def new_records(n: int, dtype: np.dtype) -> np.ndarray:
+    """``n`` zeroed records of ``dtype`` whose fields read as attributes, compiled or not.
+
+    Compiled, numba's records have attribute access; in plain Python (``NUMBA_DISABLE_JIT=1``,
+    as ``make coverage`` runs the suite) a record array gives it.
+    """
+    out: np.ndarray = np.zeros(n, dtype).view(np.recarray)
+    return out
+
+
+@overload(new_records)
+def _new_records_compiled(n: Any, dtype: Any) -> Any:
+    def impl(n: Any, dtype: Any) -> Any:
+        return np.zeros(n, dtype)
+
+    return impl
+
+
+@intrinsic
+def call_int(typingctx: Any, address: Any) -> Any:
+    """``int f(void)`` at ``address`` (an integer), from compiled code."""
+    sig = types.int32(types.intp)
+
+    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+        fnty = ir.FunctionType(ir.IntType(32), [])
+        return builder.call(builder.inttoptr(args[0], fnty.as_pointer()), [])
+
+    return sig, codegen
+
+
+@intrinsic
+def call_void(typingctx: Any, address: Any) -> Any:
+    """``void f(void)`` at ``address`` (an integer), from compiled code."""
+    sig = types.none(types.intp)
+
+    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+        fnty = ir.FunctionType(ir.VoidType(), [])
+        builder.call(builder.inttoptr(args[0], fnty.as_pointer()), [])
+        return context.get_dummy_value()
+
+    return sig, codegen
+
+
+#: Addresses of ``PyErr_CheckSignals`` (runs the Python signal handlers; -1 when one raised)
+#: and ``PyErr_Clear``, for the compiled core (valid while it holds the GIL, as it always does).
+CHECK_SIGNALS: int = ctypes.cast(ctypes.pythonapi.PyErr_CheckSignals, ctypes.c_void_p).value or 0
+CLEAR_ERROR: int = ctypes.cast(ctypes.pythonapi.PyErr_Clear, ctypes.c_void_p).value or 0

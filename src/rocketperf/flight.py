@@ -1,125 +1,437 @@
-"""Phases and events of a flight, compiled: pad, rail, turn, burnout, staging,
-apogee, impact, orbit, max time.
+"""Phases and events of a flight, compiled: pad, rail, turn, burnout, staging, apogee, impact,
+orbit, max time.
 
-:func:`fly` integrates the equations of :mod:`rocketperf.dynamics` with any
-tableau.  Known discontinuities (thrust-curve breakpoints, burnout,
-separation, ignition, max time) are stepped onto exactly; state events
-(liftoff, rail exit, turn, apogee, impact) are located by re-stepping from the
-start of the step with the same method (Illinois root finding on the step
-size), so an event's state carries the method's own accuracy.
+:func:`fly` integrates the equations of :mod:`rocketperf.dynamics` with any tableau.  Known
+discontinuities (thrust-curve breakpoints, burnout, separation, ignition, max time) are stepped
+onto exactly.  State events (liftoff, rail exit, turn, apogee, impact) are found by a sign
+change of their event function between the ends of a step and located with the Illinois
+method to 1e-10 s: on the method's own interpolant for DOP853 and RK45 (no extra steps), by
+re-stepping from the start of the step for the fixed-step methods (so the event's state carries
+the method's own order).  The time series is the interpolant at every ``output_step`` (the
+fixed-step methods: their steps), plus the points at events, in at most ``max_points`` points:
+when the buffer is full every other point is dropped and the interval doubled, so memory stays
+flat however long the run.
+
+Every 1024 steps the core calls ``PyErr_CheckSignals`` (when given its address): a pending
+Ctrl-C ends the flight with :attr:`Status.INTERRUPTED` within milliseconds.
 """
 from __future__ import annotations
 
 import math
+from enum import IntEnum
 
 import numpy as np
 
-from rocketperf._jit import Args, Array, jit
+from rocketperf._jit import Array, call_int, call_void, jit, jit_inline, new_records
 from rocketperf.dynamics import (
+    A_ACC,
+    A_MACH,
+    A_Q,
+    A_RHO,
     FREE,
-    M_BURNING,
-    M_PHASE,
-    M_SEG,
-    M_SIZE,
-    M_STAGE,
-    M_TIGN,
-    P_ELEV,
-    P_G0,
-    P_GAM0,
-    P_GRAV,
-    P_H0,
-    P_KICK,
-    P_MINPERI,
-    P_MU,
-    P_RADIUS,
-    P_RAIL_H,
-    P_SITE_ALT,
-    P_START,
-    P_TMAX,
-    P_TURN,
-    P_UNTIL,
-    P_V0,
-    P_VROT_CROSS,
-    P_VROT_IN,
-    P_X0,
+    MODE,
+    N_AUX,
+    N_STATE,
     PAD,
     RAIL,
-    S_CV0,
-    S_CVN,
-    S_DELAY,
-    S_M0,
-    S_TBURN,
-    forces,
-    rates,
+    held_direction,
+    rates_into,
     thrust,
 )
-from rocketperf.integrate.stepper import error_norm, rk_step, step_factor
-from rocketperf.models.gravity import gravity
-from rocketperf.models.orbit import ECC, R_PERIGEE, elements
+from rocketperf.integrate.stepper import (
+    N_DENSE,
+    NO_INTERPOLANT,
+    Tab,
+    dense_coefficients,
+    dense_value,
+    error_norm,
+    stage_rates,
+    stages_call,
+    step_factor,
+)
+from rocketperf.models.frame import altitude
+from rocketperf.models.gravity import gravity_vector
+from rocketperf.models.orbit import elements_3d
 from rocketperf.settings import Until
 
-# Event kinds (row column 0 of the event table); names in EVENT_NAMES.
-LIFTOFF, RAIL_EXIT, TURN, BURNOUT, SEPARATION, IGNITION, APOGEE, IMPACT, MAX_TIME, ORBIT = range(10)
-EVENT_NAMES = ("liftoff", "rail_exit", "turn", "burnout", "separation", "ignition", "apogee",
-               "impact", "max_time", "orbit")
-# --until codes (rocketperf.settings.Until).
+
+class EventKind(IntEnum):
+    """What an event records (``Event.kind`` is the lower-case name)."""
+
+    LIFTOFF = 0
+    RAIL_EXIT = 1
+    TURN = 2
+    BURNOUT = 3
+    SEPARATION = 4
+    IGNITION = 5
+    APOGEE = 6
+    IMPACT = 7
+    MAX_TIME = 8
+    ORBIT = 9
+
+
+class Status(IntEnum):
+    """How a flight ended."""
+
+    OK = 0  # at its event (impact, --until, max time)
+    NO_LIFTOFF = 1  # the first stage burnt out on the pad
+    STEP_LIMIT = 2  # Settings.max_steps
+    STEP_UNDERFLOW = 3  # the adaptive step fell below 1e-12 s (relative)
+    INTERRUPTED = 4  # a signal handler raised (Ctrl-C)
+    DIVERGED = 5  # the state became non-finite or faster than the propulsion can make it
+
+
+EVENT_NAMES = tuple(k.name.lower() for k in EventKind)
+LIFTOFF, RAIL_EXIT, TURN, BURNOUT, SEPARATION, IGNITION, APOGEE, IMPACT, MAX_TIME, ORBIT = (
+    int(k) for k in EventKind)
+OK, NO_LIFTOFF, STEP_LIMIT, STEP_UNDERFLOW, INTERRUPTED, DIVERGED = (int(s) for s in Status)
 UNTIL_APOGEE, UNTIL_BURNOUT, UNTIL_ORBIT = int(Until.APOGEE), int(Until.BURNOUT), int(Until.ORBIT)
-# Status codes.
-OK, NO_LIFTOFF, STEP_LIMIT, STEP_UNDERFLOW = 0, 1, 2, 3
-# Columns of the auxiliary record.
-AUX_NAMES = ("mach", "dynamic_pressure", "thrust", "drag", "acceleration", "density")
+
+#: One event (and the final state): kind, stage (1-based, 0 = none), time, mass, position
+#: relative to the pad, ground velocity (pad frame), and the downrange unwrapped over turns.
+EVENT = np.dtype([("kind", np.int64), ("stage", np.int64), ("time", np.float64), ("mass", np.float64),
+                  ("px", np.float64), ("py", np.float64), ("pz", np.float64),
+                  ("vx", np.float64), ("vy", np.float64), ("vz", np.float64), ("downrange", np.float64)])
+#: Maxima over the integration points, and the run's counts and status.
+STATS = np.dtype([("max_speed_time", np.float64), ("max_speed", np.float64),
+                  ("max_mach_time", np.float64), ("max_mach", np.float64),
+                  ("max_q_time", np.float64), ("max_q", np.float64),
+                  ("max_acc_time", np.float64), ("max_acc", np.float64),
+                  ("rhs", np.int64), ("steps", np.int64), ("rejected", np.int64), ("status", np.int64),
+                  ("events", np.int64), ("output_step", np.float64)])
+#: Columns of a recorded point beyond the state: the auxiliaries, then the unwrapped downrange.
+X_DOWNRANGE = N_AUX
+N_X = N_AUX + 1
+
 #: Event times are located to this many seconds.
 T_TOL = 1e-10
+#: Capacity of the event table (more events are counted, not kept).
+MAX_EVENTS = 256
+#: Steps between two checks for a pending signal.
+CHECK_EVERY = 1024
 # Scheduled (known-in-advance) discontinuities.
-_NONE, _BREAK, _BURNOUT, _IGNITE, _TMAX = 0, 1, 2, 3, 4
+_BREAK, _BURNOUT, _IGNITE, _TMAX = 1, 2, 3, 4
 
 
-@jit
-def _event_value(ev: int, t: float, y: Array, args: Args) -> float:
-    """Event function, signed so the event happens where it goes from <= 0 to > 0."""
-    md, P, S, CT, CF = args[0], args[1], args[2], args[3], args[4]
-    if ev == LIFTOFF:
-        T = thrust(t, md, S, CT, CF)
-        g = gravity(P[P_SITE_ALT], int(P[P_GRAV]), P[P_RADIUS], P[P_G0])
-        return float(T - y[0] * g * math.sin(P[P_ELEV]))
-    if ev == RAIL_EXIT:
-        return float(y[3] - P[P_RAIL_H])
-    if ev == TURN:
-        return float(y[3] - P[P_TURN])
+# ----------------------------------------------------------------------------- small helpers
+
+@jit_inline
+def _unwrap(y: Array, env: np.void, md: np.void) -> float:
+    """[m] downrange of ``y``: the angle in the launch plane, unwrapped against the last one."""
+    a = math.atan2(y[2], env.r_site + y[1])
+    a += 2.0 * math.pi * round((md.theta - a) / (2.0 * math.pi))
+    md.theta = a
+    return env.r_site * a
+
+
+@jit_inline
+def _event_value(ev: int, t: float, y: Array, env: np.void, stages: np.ndarray, md: np.void, data: Array) -> float:
+    """Event function, signed so that the event happens where it goes from <= 0 to > 0."""
+    rx, ry, rz = env.r_site + y[1], y[2], y[3]
+    if ev == LIFTOFF:  # thrust along the rail against the weight along it (held: no drag yet)
+        T = thrust(t, md, stages[md.stage], data)
+        gx, gy, _ = gravity_vector(rx, ry, rz, env.gravity, env.radius, env.g0, env.j2, env.kx, env.ky, env.kz)
+        if env.spin:  # the centrifugal acceleration of the pad
+            px, py, pz = env.wy * rz - env.wz * ry, env.wz * rx - env.wx * rz, env.wx * ry - env.wy * rx
+            gx -= env.wy * pz - env.wz * py
+            gy -= env.wz * px - env.wx * pz
+        dx, dy, _ = held_direction(rx, ry, md)
+        return float(T + y[0] * (gx * dx + gy * dy))
     if ev == APOGEE:
-        return float(-y[1] * math.sin(y[2]))
-    return float(-y[3])  # IMPACT
+        return -(y[4] * rx + y[5] * ry + y[6] * rz) / math.sqrt(rx * rx + ry * ry + rz * rz)
+    h = altitude(y[1], y[2], y[3], env.r_site)
+    if ev == RAIL_EXIT:
+        return h - env.rail_h
+    if ev == TURN:
+        return h - env.turn_alt
+    return -h  # IMPACT
 
 
-@jit
-def _active(ev: int, phase: int, rail_done: bool, turn_done: bool, apogee_done: bool,
-            in_orbit: bool) -> bool:
+@jit_inline
+def _active(ev: int, md: np.void) -> bool:
+    phase = md.phase
     if phase == PAD:
         return ev == LIFTOFF
     if ev == RAIL_EXIT:
-        return phase == RAIL and not rail_done
+        return phase == RAIL and not md.rail_done
     if ev == TURN:
-        return phase == RAIL and rail_done and not turn_done
+        return phase == RAIL and md.rail_done and not md.turn_done
     if ev == APOGEE:
-        return not apogee_done and not in_orbit
+        return not md.apogee_done and not md.in_orbit
     return ev == IMPACT
 
 
 @jit
-def _locate(ev: int, g_lo: float, g_hi: float, h: float, t: float, y: Array, args: Args, A: Array, b: Array,
-            c: Array, K: Array, K0: Array, tmp: Array, y_out: Array) -> float:
-    """Step size in (0, h] just past the root of event ``ev`` (Illinois method)."""
+def _record_event(E: np.ndarray, md: np.void, kind: int, stage: int, t: float, y: Array, env: np.void) -> None:
+    n = md.nev
+    if n < E.shape[0]:
+        e = E[n]
+        e.kind, e.stage, e.time, e.mass = kind, stage, t, y[0]
+        e.px, e.py, e.pz, e.vx, e.vy, e.vz = y[1], y[2], y[3], y[4], y[5], y[6]
+        e.downrange = _unwrap(y, env, md)
+    md.nev = n + 1
+
+
+@jit
+def _begin_turn(t: float, y: Array, E: np.ndarray, md: np.void, env: np.void, kick: bool) -> None:
+    """The gravity turn begins: the kick turns the velocity down by ``env.kick`` (``kick``)."""
+    md.turn_done = True
+    md.phase = FREE
+    rx, ry = env.r_site + y[1], y[2]
+    r = math.sqrt(rx * rx + ry * ry)
+    ux, uy = rx / r, ry / r
+    hx, hy = -uy, ux
+    se, ce = md.hold_sin, md.hold_cos
+    el = math.atan2(se, ce)
+    if kick and env.kick != 0.0:
+        sp = math.sqrt(y[4] * y[4] + y[5] * y[5] + y[6] * y[6])
+        el -= env.kick
+        se, ce = math.sin(el), math.cos(el)
+        y[4] = sp * (ce * hx + se * ux)
+        y[5] = sp * (ce * hy + se * uy)
+        y[6] = 0.0
+    md.fix_el = el
+    md.body_x = ce * hx + se * ux
+    md.body_y = ce * hy + se * uy
+    md.body_z = 0.0
+    if env.n_state > N_STATE:
+        y[7], y[8], y[9] = md.body_x, md.body_y, md.body_z
+    _record_event(E, md, TURN, 0, t, y, env)
+
+
+@jit
+def _zero_length_phases(t: float, y: Array, E: np.ndarray, md: np.void, env: np.void, stages: np.ndarray,
+                        data: Array) -> None:
+    """Liftoff, rail exit and turn that are due at once (e.g. no rail, turn altitude 0)."""
+    if md.phase == PAD and _event_value(LIFTOFF, t, y, env, stages, md, data) > 0.0:
+        md.phase = RAIL
+        md.t_liftoff = t
+        _record_event(E, md, LIFTOFF, 0, t, y, env)
+    h = altitude(y[1], y[2], y[3], env.r_site)
+    if md.phase == RAIL and not md.rail_done and h >= env.rail_h:
+        md.rail_done = True
+        _record_event(E, md, RAIL_EXIT, 0, t, y, env)
+    if md.phase == RAIL and md.rail_done and not md.turn_done and h >= env.turn_alt:
+        _begin_turn(t, y, E, md, env, True)
+
+
+@jit
+def _on_state_event(ev: int, t: float, y: Array, E: np.ndarray, md: np.void, env: np.void) -> None:
+    """Apply state event ``ev`` found at (t, y)."""
+    if ev == LIFTOFF:
+        md.phase = RAIL
+        md.t_liftoff = t
+        _record_event(E, md, LIFTOFF, 0, t, y, env)
+    elif ev == RAIL_EXIT:
+        md.rail_done = True
+        _record_event(E, md, RAIL_EXIT, 0, t, y, env)
+    elif ev == TURN:
+        _begin_turn(t, y, E, md, env, True)
+    elif ev == APOGEE:
+        md.apogee_done = True
+        _record_event(E, md, APOGEE, 0, t, y, env)
+        if md.phase == RAIL:
+            # a stall while the direction is held (turn altitude above the apogee, a rail longer
+            # than the climb): the vehicle is released there, at rest, into free flight
+            y[4], y[5], y[6] = 0.0, 0.0, 0.0
+            md.rail_done = True
+            _begin_turn(t, y, E, md, env, False)
+        if env.until == UNTIL_APOGEE:
+            md.stop = True
+    else:
+        _record_event(E, md, IMPACT, 0, t, y, env)
+        md.stop = True
+
+
+@jit
+def _ignite(t: float, y: Array, E: np.ndarray, md: np.void, stages: np.ndarray, env: np.void) -> None:
+    k = md.stage
+    md.burning, md.t_ign, md.seg = True, t, 0
+    md.t_bo = t + stages[k].tburn
+    md.t_ign_next = math.inf
+    md.bp = 1
+    md.apogee_done = False  # thrust again: a later apogee is a new one
+    _record_event(E, md, IGNITION, k + 1, t, y, env)
+
+
+@jit
+def _final_cutoff(t: float, y: Array, E: np.ndarray, md: np.void, env: np.void) -> None:
+    """Orbit check at the last stage's burnout; stop for --until burnout/orbit."""
+    rx, ry, rz = env.r_site + y[1], y[2], y[3]
+    vx, vy, vz = y[4], y[5], y[6]
+    if env.spin:  # inertial velocity: the ground's own added
+        vx += env.wy * rz - env.wz * ry
+        vy += env.wz * rx - env.wx * rz
+        vz += env.wx * ry - env.wy * rx
+    el = elements_3d(rx, ry, rz, vx, vy, vz, env.mu)
+    if el.eccentricity < 1.0 and el.r_perigee - env.radius > env.min_perigee:
+        md.in_orbit = True
+        _record_event(E, md, ORBIT, md.stage + 1, t, y, env)
+        if env.until == UNTIL_ORBIT:
+            md.stop = True
+    if env.until == UNTIL_BURNOUT:
+        md.stop = True
+
+
+@jit
+def _on_scheduled(kind: int, t: float, y: Array, E: np.ndarray, md: np.void, stages: np.ndarray,
+                  env: np.void) -> bool:
+    """Apply the known discontinuity ``kind`` due at t; True when the mode changed."""
+    k = md.stage
+    if kind == _BREAK:
+        md.bp += 1
+        md.seg += 1
+        return False
+    if kind == _BURNOUT:
+        md.burning = False
+        md.apogee_done = False  # an apogee while burning is not the last one
+        _record_event(E, md, BURNOUT, k + 1, t, y, env)
+        if md.phase == PAD:
+            md.status, md.stop = NO_LIFTOFF, True
+        elif k + 1 < stages.shape[0]:
+            y[0] = stages[k + 1].m0  # drop stage k: structure and unburnt propellant
+            md.stage = k + 1
+            _record_event(E, md, SEPARATION, k + 1, t, y, env)
+            md.t_ign_next = t + stages[k + 1].delay
+            md.t_ign = md.t_ign_next  # an attitude program counts from the coming ignition
+            if stages[k + 1].delay <= 0.0:
+                _ignite(t, y, E, md, stages, env)
+        else:
+            _final_cutoff(t, y, E, md, env)
+    elif kind == _IGNITE:
+        _ignite(t, y, E, md, stages, env)
+    else:
+        _record_event(E, md, MAX_TIME, 0, t, y, env)
+        md.stop = True
+    return True
+
+
+@jit_inline
+def _next_scheduled(md: np.void, stages: np.ndarray, data: Array, t_max: float) -> tuple[float, int]:
+    """(time, kind) of the next known discontinuity."""
+    best, kind = t_max, _TMAX
+    if md.burning:
+        st = stages[md.stage]
+        n = st.cvn
+        if n > 0 and md.bp < n:
+            tb = md.t_ign + data[st.cv0 + md.bp]
+            if tb < md.t_bo and tb < best:
+                best, kind = tb, _BREAK
+        if md.t_bo <= best:
+            best, kind = md.t_bo, _BURNOUT
+    elif md.t_ign_next <= best:
+        best, kind = md.t_ign_next, _IGNITE
+    return best, kind
+
+
+@jit_inline
+def _track(t: float, y: Array, aux: Array, S: np.void) -> None:
+    """Update the maxima with the point (t, y) whose auxiliaries are ``aux``."""
+    v = math.sqrt(y[4] * y[4] + y[5] * y[5] + y[6] * y[6])
+    if v > S.max_speed:
+        S.max_speed_time, S.max_speed = t, v
+    if aux[A_MACH] > S.max_mach and aux[A_RHO] > 0.0:  # Mach only where there is air
+        S.max_mach_time, S.max_mach = t, aux[A_MACH]
+    if aux[A_Q] > S.max_q:
+        S.max_q_time, S.max_q = t, aux[A_Q]
+    if abs(aux[A_ACC]) > abs(S.max_acc):
+        S.max_acc_time, S.max_acc = t, aux[A_ACC]
+
+
+# ----------------------------------------------------------------------------- the record
+
+@jit
+def _grow(RT: Array, RY: Array, RX: Array, RK: np.ndarray,
+          cap: int) -> tuple[Array, Array, Array, np.ndarray]:
+    n = RT.shape[0]
+    T2, Y2, X2, K2 = np.empty(cap), np.empty((cap, RY.shape[1])), np.empty((cap, RX.shape[1])), np.empty(cap, np.int64)
+    T2[:n], Y2[:n], X2[:n], K2[:n] = RT, RY, RX, RK
+    return T2, Y2, X2, K2
+
+
+@jit
+def _decimate(RT: Array, RY: Array, RX: Array, RK: np.ndarray, n: int) -> int:
+    """Keep every other of the ``n`` points (the first and the last kept); returns the count."""
+    j = 0
+    for i in range(0, n, 2):
+        RT[j], RY[j], RX[j], RK[j] = RT[i], RY[i], RX[i], RK[i]
+        j += 1
+    if (n - 1) % 2 == 1:  # the last point was dropped: keep it
+        RT[j], RY[j], RX[j], RK[j] = RT[n - 1], RY[n - 1], RX[n - 1], RK[n - 1]
+        j += 1
+    return j
+
+
+@jit
+def _push(RT: Array, RY: Array, RX: Array, RK: np.ndarray, nrec: int, t: float, y: Array, aux: Array,
+          downrange: float, stage: int, max_points: int) -> tuple[Array, Array, Array, np.ndarray, int, bool]:
+    """Append a point (growing the buffer, or halving it once it holds ``max_points``).
+
+    Returns the buffers, the new count and whether the buffer was halved (then the caller
+    doubles its output interval)."""
+    halved = False
+    if nrec == RT.shape[0]:
+        if nrec >= max_points:
+            nrec = _decimate(RT, RY, RX, RK, nrec)
+            halved = True
+        else:
+            RT, RY, RX, RK = _grow(RT, RY, RX, RK, min(2 * nrec, max_points))
+    RT[nrec] = t
+    RY[nrec] = y
+    RX[nrec, :N_AUX] = aux
+    RX[nrec, X_DOWNRANGE] = downrange
+    RK[nrec] = stage
+    return RT, RY, RX, RK, nrec + 1, halved
+
+
+# ----------------------------------------------------------------------------- events in a step
+
+@jit
+def _locate_dense(tab: Tab, ev: int, g_lo: float, g_hi: float, t: float, h: float, x_hi: float, y: Array,
+                  F: Array, out: Array, env: np.void, stages: np.ndarray, md: np.void, data: Array) -> float:
+    """Fraction x in (0, x_hi] of the step just past the root of event ``ev`` on the interpolant."""
+    lo, hi = 0.0, x_hi
+    side = 0
+    tol = T_TOL / h
+    for _ in range(200):
+        if hi - lo <= tol:
+            break
+        x = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
+        if not (lo < x < hi):
+            x = 0.5 * (lo + hi)
+        dense_value(tab, x, y, h, F, out)
+        g = _event_value(ev, t + x * h, out, env, stages, md, data)
+        if g > 0.0:
+            hi, g_hi = x, g
+            if side == 1:
+                g_lo *= 0.5
+            side = 1
+        else:
+            lo, g_lo = x, g
+            if side == -1:
+                g_hi *= 0.5
+            side = -1
+    return hi
+
+
+@jit
+def _locate_restep(tab: Tab, ev: int, g_lo: float, g_hi: float, t: float, h: float, y: Array, K: Array,
+                   tmp: Array, env: np.void, stages: np.ndarray, md: np.void, data: Array,
+                   aux: Array) -> tuple[float, int]:
+    """Step size in (0, h] just past the root of event ``ev``, re-stepping from (t, y), and the
+    number of steps taken."""
     lo, hi = 0.0, h
     side = 0
-    for _ in range(200):
+    s = tab.stages
+    it = 0
+    for it in range(200):  # noqa: B007 - the count is returned
         if hi - lo <= T_TOL:
             break
         tau = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
         if not (lo < tau < hi):
             tau = 0.5 * (lo + hi)
-        K[0, :] = K0
-        rk_step(args, t, y, tau, A, b, c, K, tmp, y_out)
-        g = _event_value(ev, t + tau, y_out, args)
+        stages_call(t, y, tau, tab.A, tab.c, K, tmp, 1, s + 1, env, stages, md, data, aux)
+        g = _event_value(ev, t + tau, tmp, env, stages, md, data)
         if g > 0.0:
             hi, g_hi = tau, g
             if side == 1:
@@ -130,316 +442,249 @@ def _locate(ev: int, g_lo: float, g_hi: float, h: float, t: float, y: Array, arg
             if side == -1:
                 g_hi *= 0.5
             side = -1
-    return hi
-
-
-# Flight status vector fs (owned by :func:`fly`, changed by the handlers below).
-F_RAIL, F_TURN, F_APOGEE, F_ORBIT, F_BP, F_TBO, F_TIGN_NEXT, F_STOP, F_STATUS, F_NEV = range(10)
-F_SIZE = 10
+    return hi, it + 1
 
 
 @jit
-def _record_event(E: Array, fs: Array, kind: int, stage: int, t: float, y: Array) -> None:
-    n = int(fs[F_NEV])
-    if n < E.shape[0]:
-        E[n, 0] = kind
-        E[n, 1] = stage
-        E[n, 2] = t
-        E[n, 3:8] = y
-    fs[F_NEV] = n + 1
+def _apogee(t: float, y: Array, Kx: Array, E: np.ndarray, md: np.void, env: np.void, stages: np.ndarray,
+            data: Array, aux: Array, S: np.void, RT: Array, RY: Array, RX: Array, RK: np.ndarray, nrec: int,
+            record: bool) -> tuple[Array, Array, Array, np.ndarray, int, bool]:
+    """An apogee inside an adaptive step that leaves the dynamics as they are: its event, its
+    maxima and (``record``) its point in the time series."""
+    rates_into(t, y, Kx, 0, env, stages, md, data, aux)
+    _track(t, y, aux, S)
+    md.apogee_done = True
+    _record_event(E, md, APOGEE, 0, t, y, env)
+    if not record:
+        return RT, RY, RX, RK, nrec, False
+    return _push(RT, RY, RX, RK, nrec, t, y, aux, env.r_site * md.theta, md.stage, env.max_points)
 
 
-@jit
-def _begin_turn(t: float, y: Array, fs: Array, E: Array, md: Array, P: Array) -> None:
-    fs[F_TURN] = 1.0
-    md[M_PHASE] = FREE
-    y[2] -= P[P_KICK]
-    _record_event(E, fs, TURN, 0, t, y)
-
+# ----------------------------------------------------------------------------- the driver
 
 @jit
-def _zero_length_phases(t: float, y: Array, fs: Array, E: Array, args: Args) -> None:
-    """Liftoff, rail exit and turn that are due at once (e.g. no rail, turn altitude 0)."""
-    md, P = args[0], args[1]
-    if md[M_PHASE] == PAD and _event_value(LIFTOFF, t, y, args) > 0.0:
-        md[M_PHASE] = RAIL
-        _record_event(E, fs, LIFTOFF, 0, t, y)
-    if md[M_PHASE] == RAIL and fs[F_RAIL] == 0.0 and y[3] >= P[P_RAIL_H]:
-        fs[F_RAIL] = 1.0
-        _record_event(E, fs, RAIL_EXIT, 0, t, y)
-    if md[M_PHASE] == RAIL and fs[F_RAIL] == 1.0 and fs[F_TURN] == 0.0 and y[3] >= P[P_TURN]:
-        _begin_turn(t, y, fs, E, md, P)
-
-
-@jit
-def _on_state_event(ev: int, t: float, y: Array, fs: Array, E: Array, md: Array, P: Array) -> None:
-    """Apply state event ``ev`` found at (t, y)."""
-    if ev == LIFTOFF:
-        md[M_PHASE] = RAIL
-        _record_event(E, fs, LIFTOFF, 0, t, y)
-    elif ev == RAIL_EXIT:
-        fs[F_RAIL] = 1.0
-        _record_event(E, fs, RAIL_EXIT, 0, t, y)
-    elif ev == TURN:
-        _begin_turn(t, y, fs, E, md, P)
-    elif ev == APOGEE:
-        fs[F_APOGEE] = 1.0
-        _record_event(E, fs, APOGEE, 0, t, y)
-        if math.sin(y[2]) > 0.5:  # a vertical flight: the speed went through zero
-            y[1] = abs(y[1])
-            y[2] = -y[2]
-            md[M_PHASE] = FREE
-        if int(P[P_UNTIL]) == UNTIL_APOGEE:
-            fs[F_STOP] = 1.0
-    else:
-        _record_event(E, fs, IMPACT, 0, t, y)
-        fs[F_STOP] = 1.0
-
-
-@jit
-def _ignite(t: float, y: Array, fs: Array, E: Array, md: Array, S: Array) -> None:
-    k = int(md[M_STAGE])
-    md[M_BURNING], md[M_TIGN], md[M_SEG] = 1.0, t, S[k, S_CV0]
-    fs[F_TBO] = t + S[k, S_TBURN]
-    fs[F_TIGN_NEXT] = math.inf
-    fs[F_BP] = 1.0
-    fs[F_APOGEE] = 0.0  # thrust again: a later apogee is a new one
-    _record_event(E, fs, IGNITION, k + 1, t, y)
-
-
-@jit
-def _final_cutoff(t: float, y: Array, fs: Array, E: Array, k: int, P: Array) -> None:
-    """Orbit check at the last stage's burnout; stop for --until burnout/orbit."""
-    r = P[P_RADIUS] + P[P_SITE_ALT] + y[3]
-    el = elements(r, y[1], y[2], P[P_MU], P[P_VROT_IN] * r, P[P_VROT_CROSS] * r)
-    until = int(P[P_UNTIL])
-    if el[ECC] < 1.0 and el[R_PERIGEE] - P[P_RADIUS] > P[P_MINPERI]:
-        fs[F_ORBIT] = 1.0
-        _record_event(E, fs, ORBIT, k + 1, t, y)
-        if until == UNTIL_ORBIT:
-            fs[F_STOP] = 1.0
-    if until == UNTIL_BURNOUT:
-        fs[F_STOP] = 1.0
-
-
-@jit
-def _on_scheduled(kind: int, t: float, y: Array, fs: Array, E: Array, md: Array, P: Array,
-                  S: Array) -> bool:
-    """Apply the known discontinuity ``kind`` due at t; True when the mode changed."""
-    k = int(md[M_STAGE])
-    if kind == _BREAK:
-        fs[F_BP] += 1.0
-        md[M_SEG] += 1.0
-        return False
-    if kind == _BURNOUT:
-        md[M_BURNING] = 0.0
-        fs[F_APOGEE] = 0.0  # an apogee while burning is not the last one
-        _record_event(E, fs, BURNOUT, k + 1, t, y)
-        if md[M_PHASE] == PAD:
-            fs[F_STATUS], fs[F_STOP] = NO_LIFTOFF, 1.0
-        elif k + 1 < S.shape[0]:
-            y[0] = S[k + 1, S_M0]  # drop stage k: structure and unburnt propellant
-            md[M_STAGE] = k + 1
-            _record_event(E, fs, SEPARATION, k + 1, t, y)
-            fs[F_TIGN_NEXT] = t + S[k + 1, S_DELAY]
-            if S[k + 1, S_DELAY] <= 0.0:
-                _ignite(t, y, fs, E, md, S)
-        else:
-            _final_cutoff(t, y, fs, E, k, P)
-    elif kind == _IGNITE:
-        _ignite(t, y, fs, E, md, S)
-    else:
-        _record_event(E, fs, MAX_TIME, 0, t, y)
-        fs[F_STOP] = 1.0
-    return True
-
-
-@jit
-def _next_scheduled(md: Array, fs: Array, S: Array, CT: Array, t_max: float) -> tuple[float, int]:
-    """(time, kind) of the next known discontinuity."""
-    best, kind = t_max, _TMAX
-    bp, t_bo, t_ign_next = int(fs[F_BP]), fs[F_TBO], fs[F_TIGN_NEXT]
-    if md[M_BURNING] > 0.5:
-        k = int(md[M_STAGE])
-        n = int(S[k, S_CVN])
-        if n > 0 and bp < n:
-            tb = md[M_TIGN] + CT[int(S[k, S_CV0]) + bp]
-            if tb < t_bo and tb < best:
-                best, kind = tb, _BREAK
-        if t_bo <= best:
-            best, kind = t_bo, _BURNOUT
-    elif t_ign_next <= best:
-        best, kind = t_ign_next, _IGNITE
-    return best, kind
-
-
-@jit
-def _aux(t: float, y: Array, f: Array, args: Args, out: Array) -> None:
-    T, D, mach, q, rho, _ = forces(t, y, args)
-    out[0] = mach
-    out[1] = q
-    out[2] = T
-    out[3] = D
-    out[4] = f[1]
-    out[5] = rho
-
-
-@jit
-def _track(t: float, y: Array, f: Array, args: Args, aux: Array, stats: Array, record: bool, RT: Array,
-           RY: Array, RX: Array, RK: Array, nrec: int) -> tuple[Array, Array, Array, Array, int]:
-    """Update the maxima with the point (t, y) and append it to the record."""
-    _aux(t, y, f, args, aux)
-    if y[1] > stats[1]:
-        stats[0], stats[1] = t, y[1]
-    if aux[0] > stats[3] and aux[5] > 0.0:  # Mach only where there is air
-        stats[2], stats[3] = t, aux[0]
-    if aux[1] > stats[5]:
-        stats[4], stats[5] = t, aux[1]
-    if abs(aux[4]) > abs(stats[7]):
-        stats[6], stats[7] = t, aux[4]
-    if record:
-        RT = _grow(RT, nrec)
-        RY = _grow(RY, nrec)
-        RX = _grow(RX, nrec)
-        RK = _grow(RK, nrec)
-        RT[nrec] = t
-        RY[nrec] = y
-        RX[nrec] = aux
-        RK[nrec] = args[0][M_STAGE]
-        nrec += 1
-    return RT, RY, RX, RK, nrec
-
-
-@jit
-def _grow(a: Array, n: int) -> Array:
-    if n < a.shape[0]:
-        return a
-    b = np.empty((2 * a.shape[0], *a.shape[1:]))
-    b[: a.shape[0]] = a
-    return b
-
-
-@jit
-def _first_event(t: float, y: Array, hs: float, y_new: Array, fs: Array, args: Args, A: Array, b: Array,
-                 c: Array, K: Array, K0: Array, tmp: Array, y_ev: Array) -> tuple[int, float]:
-    """(event, step to it) of the earliest state event inside the step, or (-1, inf)."""
-    phase = int(args[0][M_PHASE])
-    first_ev, first_tau = -1, math.inf
-    for ev in (LIFTOFF, RAIL_EXIT, TURN, APOGEE, IMPACT):
-        if not _active(ev, phase, fs[F_RAIL] > 0.5, fs[F_TURN] > 0.5, fs[F_APOGEE] > 0.5, fs[F_ORBIT] > 0.5):
-            continue
-        g_lo = _event_value(ev, t, y, args)
-        g_hi = _event_value(ev, t + hs, y_new, args)
-        if g_lo <= 0.0 < g_hi:
-            tau = _locate(ev, g_lo, g_hi, hs, t, y, args, A, b, c, K, K0, tmp, y_ev)
-            if tau < first_tau:
-                first_ev, first_tau = ev, tau
-    return first_ev, first_tau
-
-
-@jit
-def _accepted_step(t: float, y: Array, h: float, t_s: float, args: Args, A: Array, b: Array, c: Array,
-                   e: Array, e3: Array, adaptive: bool, error_order: int, rtol: float, atol: float,
-                   K: Array, K0: Array, tmp: Array, y_new: Array,
-                   counts: Array) -> tuple[float, bool, float, bool]:
-    """Take one step towards ``t_s`` (adaptive: retried until its error is small).
-
-    Returns ``(hs, hit, h_next, ok)``: the step taken, whether it reached ``t_s``,
-    the next trial step, and False when the step size underflowed.
-    """
-    s = b.shape[0]
-    rejected = False
-    while True:
-        hs = min(h, t_s - t)
-        hit = hs >= t_s - t
-        K[0, :] = K0
-        rk_step(args, t, y, hs, A, b, c, K, tmp, y_new)
-        counts[0] += s
-        if not adaptive:
-            return hs, hit, h, True
-        err = error_norm(K, hs, e, e3, y, y_new, rtol, atol)
-        if err <= 1.0:
-            grown = hs * step_factor(err, error_order, rejected)
-            return hs, hit, max(h, grown) if hit else grown, True
-        h = hs * step_factor(err, error_order, True)
-        rejected = True
-        counts[2] += 1
-        if h < 1e-12 * max(1.0, t):
-            return hs, hit, h, False
-
-
-@jit
-def fly(A: Array, b: Array, c: Array, e: Array, e3: Array, adaptive: bool, error_order: int, h0: float,
-        h_max: float, rtol: float, atol: float, orbit_rtol: float, orbit_atol: float, max_steps: int,
-        record: bool, P: Array, S: Array, CT: Array, CF: Array, DM: Array, DOFF: Array, DON: Array,
-        LAY: Array) -> tuple[Array, Array, Array, Array, Array, Array, Array, int]:
+def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
+        data: Array) -> tuple[Array, Array, Array, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Fly one trajectory.
 
-    Returns ``(T, Y, X, K, E, stats, counts, status)``: record times, states,
-    auxiliaries (:data:`AUX_NAMES`), stage index of each record (0 = bottom),
-    the event table (kind, stage (1-based, 0 = none), t, m, v, gamma, h, x),
-    maxima ``[t, value] x (speed, mach, q, acceleration)``, the final state and time,
-    counts ``(rhs evaluations, steps, rejected)`` and a status code.
+    Returns ``(T, Y, X, KS, E, final, stats)``: the recorded times, states, auxiliaries
+    (:data:`rocketperf.dynamics.AUX_NAMES` and the unwrapped downrange) and stage index
+    (0 = bottom) of each point; the events (:data:`EVENT` records), the final state (one
+    :data:`EVENT` record), and the maxima, counts and status (one :data:`STATS` record).
+    ``env_rec`` holds one record of :data:`rocketperf.dynamics.ENV`.
     """
-    s = b.shape[0]
-    md = np.zeros(M_SIZE)
-    fs = np.zeros(F_SIZE)
-    args = (md, P, S, CT, CF, DM, DOFF, DON, LAY)
-    K = np.zeros((s + 1, 5))
-    K0, tmp, y_new, y_ev, aux = np.zeros(5), np.zeros(5), np.zeros(5), np.zeros(5), np.zeros(6)
-    E = np.zeros((64, 8))
-    cap = 1024 if record else 1
-    RT, RY, RX, RK = np.zeros(cap), np.zeros((cap, 5)), np.zeros((cap, 6)), np.zeros(cap)
+    env = env_rec[0]
+    n = env.n_state
+    s = tab.stages
+    A, c = tab.A, tab.c
+    adaptive = tab.adaptive
+    dense = tab.interpolant != NO_INTERPOLANT
+    K = np.zeros((s + 1 + tab.extra, n))
+    Kx = np.zeros((1, n))
+    F = np.zeros((N_DENSE, n))
+    y, y_new, tmp, y_ev, y_out, y_ap = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
+    aux, aux_end = np.zeros(N_AUX), np.zeros(N_AUX)
+    Mrec = new_records(1, MODE)
+    md = Mrec[0]
+    E = new_records(MAX_EVENTS, EVENT)
+    Srec = new_records(1, STATS)
+    S = Srec[0]
+    FIN = new_records(1, EVENT)
+    record = env.record
+    cap = 256 if record else 1
+    RT, RY, RX = np.zeros(cap), np.zeros((cap, n)), np.zeros((cap, N_X))
+    RK = np.zeros(cap, np.int64)
     nrec = 0
-    stats, counts = np.zeros(14), np.zeros(3)
+    dt_out = env.output_step
+    t_out = 0.0  # next output time of the adaptive methods
+    stride, since = 1, 0  # fixed-step methods: record every stride-th step
 
-    t, h = 0.0, h0
-    y = np.array([S[0, S_M0], 0.0, P[P_ELEV], 0.0, 0.0])
-    md[M_PHASE], md[M_STAGE] = PAD, 0
-    if P[P_START] > 0.5:  # released in flight (air launch, or a coast test): no pad, no rail
-        y[1], y[2], y[3], y[4] = P[P_V0], P[P_GAM0], P[P_H0], P[P_X0]
-        md[M_PHASE] = FREE
-        fs[F_RAIL] = fs[F_TURN] = 1.0
-    _ignite(t, y, fs, E, md, S)
+    t, h = 0.0, env.h0
+    y[0] = stages[0].m0
+    md.phase, md.stage = PAD, 0
+    md.hold_sin, md.hold_cos = math.sin(env.elev), math.cos(env.elev)
+    if abs(md.hold_cos) < 1e-12:  # vertical: exactly (cos(pi/2) is 6e-17 in floating point)
+        md.hold_sin, md.hold_cos = 1.0, 0.0
+    md.fix_el = env.elev
+    md.body_x, md.body_y, md.body_z = md.hold_sin, md.hold_cos, 0.0
+    md.t_liftoff = 0.0
+    if env.start:  # released in flight (air launch, or a coast test): no pad, no rail
+        y[1], y[2], y[3], y[4], y[5], y[6] = env.s_px, env.s_py, env.s_pz, env.s_vx, env.s_vy, env.s_vz
+        md.phase = FREE
+        md.rail_done = md.turn_done = True
+        v = math.sqrt(env.s_vx ** 2 + env.s_vy ** 2 + env.s_vz ** 2)
+        rx, ry, rz = env.r_site + y[1], y[2], y[3]
+        r = math.sqrt(rx * rx + ry * ry + rz * rz)
+        if v > 0.0:
+            md.body_x, md.body_y, md.body_z = y[4] / v, y[5] / v, y[6] / v
+            md.fix_el = math.asin(min(1.0, max(-1.0, (y[4] * rx + y[5] * ry + y[6] * rz) / (v * r))))
+        else:
+            md.body_x, md.body_y, md.body_z = rx / r, ry / r, rz / r
+            md.fix_el = 0.5 * math.pi
+    if n > N_STATE:
+        y[7], y[8], y[9] = md.body_x, md.body_y, md.body_z
+    md.theta = math.atan2(y[2], env.r_site + y[1])
+    _ignite(t, y, E, md, stages, env)
     changed = True  # the mode changed: re-evaluate f(t, y) and the zero-length phases
     while True:
         if changed:
-            _zero_length_phases(t, y, fs, E, args)
-            rates(t, y, K0, args)
-            counts[0] += 1
+            _zero_length_phases(t, y, E, md, env, stages, data)
+            rates_into(t, y, K, 0, env, stages, md, data, aux)
+            S.rhs += 1
             changed = False
-            RT, RY, RX, RK, nrec = _track(t, y, K0, args, aux, stats, record, RT, RY, RX, RK, nrec)
-        if fs[F_STOP] > 0.5:
+            _track(t, y, aux, S)
+            if record:
+                RT, RY, RX, RK, nrec, halved = _push(RT, RY, RX, RK, nrec, t, y, aux, _unwrap(y, env, md),
+                                                     md.stage, env.max_points)
+                if halved:
+                    dt_out *= 2.0
+                    stride *= 2
+        if md.stop:
             break
-        if counts[1] >= max_steps:
-            fs[F_STATUS] = STEP_LIMIT
+        if S.steps >= env.max_steps:
+            md.status = STEP_LIMIT
             break
-        t_s, kind_s = _next_scheduled(md, fs, S, CT, P[P_TMAX])
-        h = min(h, h_max)
-        orbit = fs[F_ORBIT] > 0.5
-        hs, hit, h, ok = _accepted_step(t, y, h, t_s, args, A, b, c, e, e3, adaptive, error_order,
-                                        orbit_rtol if orbit else rtol, orbit_atol if orbit else atol,
-                                        K, K0, tmp, y_new, counts)
-        if not ok:
-            fs[F_STATUS] = STEP_UNDERFLOW
+        if env.check_signals != 0 and S.steps % CHECK_EVERY == 0 and S.steps > 0:
+            if call_int(env.check_signals) != 0:
+                call_void(env.clear_error)
+                md.status = INTERRUPTED
+                break
+        t_s, kind_s = _next_scheduled(md, stages, data, env.t_max)
+        h = min(h, env.h_max)
+        rtol = env.orbit_rtol if md.in_orbit else env.rtol
+        atol = env.orbit_atol if md.in_orbit else env.atol
+        # one step towards t_s (adaptive: retried until its error is small)
+        rejected = False
+        underflow = False
+        while True:
+            hs = min(h, t_s - t)
+            hit = hs >= t_s - t
+            stage_rates(t, y, hs, A, c, K, tmp, 1, s + 1, env, stages, md, data, aux)
+            S.rhs += s
+            if not adaptive:
+                break
+            err = error_norm(K, hs, tab.e, tab.e3, y, tmp, rtol, atol)
+            if err <= 1.0:
+                grown = hs * step_factor(err, tab.error_order, rejected)
+                h = max(h, grown) if hit else grown
+                break
+            h = hs * step_factor(err, tab.error_order, True)
+            rejected = True
+            S.rejected += 1
+            if h < 1e-12 * max(1.0, t):
+                underflow = True
+                break
+        if underflow:
+            md.status = STEP_UNDERFLOW
             break
-        counts[1] += 1
-        ev, tau = _first_event(t, y, hs, y_new, fs, args, A, b, c, K, K0, tmp, y_ev)
-        if ev >= 0:  # restart from the event, just past its root
-            K[0, :] = K0
-            rk_step(args, t, y, tau, A, b, c, K, tmp, y_ev)
-            t = t + tau
+        S.steps += 1
+        y_new[:] = tmp
+        aux_end[:] = aux
+        # a state the propulsion cannot give: the integration diverged
+        v2 = y_new[4] * y_new[4] + y_new[5] * y_new[5] + y_new[6] * y_new[6]
+        total = y_new[0] + y_new[1] + y_new[2] + y_new[3] + v2
+        if not (total - total == 0.0) or v2 > env.v_limit * env.v_limit:
+            md.status = DIVERGED
+            t = t + hs
+            y[:] = y_new
+            break
+        t_end = t_s if hit else t + hs
+        # state events inside the step: the earliest that changes the dynamics (the run restarts
+        # there), and an adaptive method's apogee in free flight, which does not (recorded in place)
+        have_F = False
+        ev, x_ev = -1, 2.0
+        x_ap = -1.0
+        for e_k in range(5):
+            e_i = (LIFTOFF, RAIL_EXIT, TURN, APOGEE, IMPACT)[e_k]
+            if not _active(e_i, md):
+                continue
+            g_lo = _event_value(e_i, t, y, env, stages, md, data)
+            g_hi = _event_value(e_i, t + hs, y_new, env, stages, md, data)
+            if g_lo <= 0.0 < g_hi:
+                if dense:
+                    if not have_F:
+                        dense_coefficients(tab, t, y, y_new, hs, K, tmp, F, env, stages, md, data, aux)
+                        have_F = True
+                    x = _locate_dense(tab, e_i, g_lo, g_hi, t, hs, 1.0, y, F, y_out, env, stages, md, data)
+                else:
+                    tau, _ = _locate_restep(tab, e_i, g_lo, g_hi, t, hs, y, K, tmp, env, stages, md, data, aux)
+                    x = tau / hs
+                if dense and e_i == APOGEE and md.phase == FREE and env.until != UNTIL_APOGEE:
+                    x_ap = x
+                elif x < x_ev:
+                    ev, x_ev = e_i, x
+        restart = ev >= 0
+        if restart and x_ap > x_ev:
+            x_ap = -1.0  # after the restart: found again if it is still there
+        t_ev = t + x_ev * hs if restart else math.inf
+        t_ap = t + x_ap * hs
+        if restart:
+            if dense:
+                dense_value(tab, x_ev, y, hs, F, y_ev)
+            else:  # the event's state: the step of the re-stepping that found it
+                stages_call(t, y, x_ev * hs, A, c, K, tmp, 1, s + 1, env, stages, md, data, aux)
+                y_ev[:] = tmp
+        if x_ap >= 0.0:
+            dense_value(tab, x_ap, y, hs, F, y_ap)
+        t_rec_end = t_ev if restart else t_end
+        # the time series: the interpolant at the output times in (t, t_rec_end]
+        if record and dense:
+            while t_out <= t:
+                t_out += dt_out
+            while t_out <= t_rec_end and not (hit and t_out >= t_end):
+                if not have_F:
+                    dense_coefficients(tab, t, y, y_new, hs, K, tmp, F, env, stages, md, data, aux)
+                    have_F = True
+                if x_ap >= 0.0 and t_ap <= t_out:  # the apogee in its place in time
+                    RT, RY, RX, RK, nrec, halved = _apogee(t_ap, y_ap, Kx, E, md, env, stages, data, aux, S,
+                                                           RT, RY, RX, RK, nrec, True)
+                    x_ap = -1.0
+                    if halved:
+                        dt_out *= 2.0
+                        stride *= 2
+                dense_value(tab, (t_out - t) / hs, y, hs, F, y_out)
+                rates_into(t_out, y_out, Kx, 0, env, stages, md, data, aux)
+                RT, RY, RX, RK, nrec, halved = _push(RT, RY, RX, RK, nrec, t_out, y_out, aux,
+                                                     _unwrap(y_out, env, md), md.stage, env.max_points)
+                if halved:
+                    dt_out *= 2.0
+                    stride *= 2
+                t_out += dt_out
+        if x_ap >= 0.0:  # the apogee, after the step's last output point
+            RT, RY, RX, RK, nrec, halved = _apogee(t_ap, y_ap, Kx, E, md, env, stages, data, aux, S,
+                                                   RT, RY, RX, RK, nrec, record)
+            if halved:
+                dt_out *= 2.0
+                stride *= 2
+        if restart:
+            t = t_ev
             y[:] = y_ev
-            _on_state_event(ev, t, y, fs, E, md, P)
+            _on_state_event(ev, t, y, E, md, env)
             changed = True
             continue
-        t = t_s if hit else t + hs
+        t = t_end
         y[:] = y_new
-        K0[:] = K[s]
-        RT, RY, RX, RK, nrec = _track(t, y, K0, args, aux, stats, record, RT, RY, RX, RK, nrec)
+        K[0, :] = K[s, :]
+        _track(t, y, aux_end, S)
+        keep = record and (hit or not dense)
+        if keep and not dense:
+            since += 1
+            keep = hit or since >= stride
+        if keep:
+            since = 0
+            RT, RY, RX, RK, nrec, halved = _push(RT, RY, RX, RK, nrec, t, y, aux_end, _unwrap(y, env, md),
+                                                 md.stage, env.max_points)
+            if halved:
+                dt_out *= 2.0
+                stride *= 2
         if hit:
-            changed = _on_scheduled(kind_s, t, y, fs, E, md, P, S)
-    stats[8:13] = y
-    stats[13] = t
-    nev = min(int(fs[F_NEV]), E.shape[0])
-    return RT[:nrec], RY[:nrec], RX[:nrec], RK[:nrec], E[:nev], stats, counts, int(fs[F_STATUS])
+            changed = _on_scheduled(kind_s, t, y, E, md, stages, env)
+    f = FIN[0]
+    f.kind, f.stage, f.time, f.mass = -1, md.stage + 1, t, y[0]
+    f.px, f.py, f.pz, f.vx, f.vy, f.vz = y[1], y[2], y[3], y[4], y[5], y[6]
+    f.downrange = _unwrap(y, env, md)
+    S.status = md.status
+    S.events = md.nev
+    S.output_step = dt_out
+    nev = min(md.nev, E.shape[0])
+    return RT[:nrec], RY[:nrec], RX[:nrec], RK[:nrec], E[:nev], FIN, Srec

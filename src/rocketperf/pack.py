@@ -1,107 +1,189 @@
-"""Pack the models into the flat arrays of the compiled core (see :mod:`rocketperf.dynamics`)."""
+"""Pack the models into the named data of the compiled core (see :mod:`rocketperf.dynamics`)."""
 from __future__ import annotations
 
 import math
+import threading
+from collections import namedtuple
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
-from rocketperf import dynamics as d
-from rocketperf.models.aero import uniform_step
+from rocketperf._jit import CHECK_SIGNALS, CLEAR_ERROR
+from rocketperf.dynamics import ENV, N_STATE, N_STATE_BODY, STAGE
+from rocketperf.integrate.stepper import Tab, get_tab
+from rocketperf.integrate.tableaux import get_method
+from rocketperf.models._tables import uniform_step
 from rocketperf.models.atmosphere import ATMOSPHERES, thesis_layers
+from rocketperf.models.attitude import ATTITUDES, WEATHERCOCK
+from rocketperf.models.frame import pad_axes
 from rocketperf.models.gravity import GRAVITY_MODELS
 from rocketperf.models.site import InFlight, Launch, Planet, Site
 from rocketperf.models.vehicle import Stage, Vehicle, stage_drag, stage_thrust
 from rocketperf.settings import Settings, Until
 
+#: [m/s] added to the divergence limit (docs/model.md): a state faster than ten times all the
+#: speed the run can get (start, propulsion, wind, a fall from infinity, the frame's rotation)
+#: plus this is not a flight but a diverged integration.
+V_LIMIT_MARGIN = 1000.0
 
-@dataclass(frozen=True)
+#: The fields of :data:`rocketperf.dynamics.ENV` as a named tuple of Python numbers.
+EnvValues = namedtuple("EnvValues", ENV.names)  # type: ignore[misc]
+
+
+@dataclass(frozen=True, eq=False)
 class Packed:
-    """The arrays of one run, and the warnings found while building them."""
+    """What the core takes for one run, and the warnings found while building it."""
 
-    P: np.ndarray
-    S: np.ndarray
-    CT: np.ndarray
-    CF: np.ndarray
-    DM: np.ndarray
-    DOFF: np.ndarray
-    DON: np.ndarray
-    LAY: np.ndarray
+    env: np.ndarray  # one record of dynamics.ENV (for the core)
+    values: Any  # the same as an EnvValues named tuple of Python numbers (for Python)
+    tab: Tab
+    stages: np.ndarray  # records of dynamics.STAGE
+    data: np.ndarray  # every table of the run, flat
     warnings: tuple[str, ...]
+    delta_v: float  # [m/s] the vehicle's ideal (Tsiolkovsky) speed change
 
 
 def _label(i: int, stage: Stage) -> str:
     return f"stage {i + 1}" + (f" ({stage.name})" if stage.name else "")
 
 
-def _propulsion(i: int, st: Stage, m_ign: float, g0: float, row: np.ndarray,
-                curves: list[tuple[np.ndarray, np.ndarray]], warn: list[str]) -> None:
+class _Tables:
+    """The run's tables, appended to one flat array."""
+
+    def __init__(self) -> None:
+        self.parts: list[np.ndarray] = []
+        self.size = 0
+
+    def add(self, *columns: np.ndarray) -> int:
+        """Append the columns (of equal length) one after another; the offset of the first."""
+        at = self.size
+        for c in columns:
+            a = np.asarray(c, dtype=np.float64)
+            self.parts.append(a)
+            self.size += len(a)
+        return at
+
+    def array(self) -> np.ndarray:
+        return np.concatenate(self.parts) if self.parts else np.zeros(1)
+
+
+def _stage_row(i: int, st: Stage, m_ign: float, g0: float, row: np.void, tables: _Tables,
+               warn: list[str]) -> float:
+    """Fill stage ``i``'s record; returns the stage's ideal speed change [m/s]."""
+    row["isp"], row["area"], row["m0"], row["delay"] = st.isp, st.area, m_ign, st.ignition_delay
     th = stage_thrust(st, m_ign, g0)
-    row[d.S_TBURN] = th.burn_time
+    row["tburn"] = th.burn_time
     if th.times is not None and th.forces is not None:  # a thrust curve
-        row[d.S_CV0] = sum(len(c[0]) for c in curves)
-        row[d.S_CVN] = len(th.times)
-        curves.append((th.times, th.forces))
+        row["cv0"], row["cvn"] = tables.add(th.times, th.forces), len(th.times)
         burnt = th.curve_propellant
         if abs(burnt - st.propellant_mass) > 0.01 * st.propellant_mass:
             ends = "the propellant runs out first" if burnt > st.propellant_mass else "the curve ends first"
             warn.append(f"{_label(i, st)}: the thrust curve burns {burnt:.4g} kg at Isp {st.isp:g} s "
                         f"but propellant_mass is {st.propellant_mass:.4g} kg; {ends} "
-                        f"(burnout at {row[d.S_TBURN]:.4g} s)")
-        return
-    row[d.S_THRUST] = th.thrust
-
-
-def _aero(st: Stage, row: np.ndarray, tables: list[tuple[np.ndarray, np.ndarray, np.ndarray]]) -> None:
+                        f"(burnout at {th.burn_time:.4g} s)")
+    else:
+        row["thrust"] = th.thrust
     dr = stage_drag(st)
     if dr.mach is None:  # a constant CD
-        row[d.S_CD] = dr.cd_off
-        return
-    row[d.S_DR0] = sum(len(t[0]) for t in tables)
-    row[d.S_DRN] = len(dr.mach)
-    row[d.S_DRSTEP] = uniform_step(dr.mach)
-    tables.append((dr.mach, np.asarray(dr.cd_off), np.asarray(dr.cd_on)))
+        row["cd"] = dr.cd_off
+    else:
+        row["dr0"] = tables.add(dr.mach, np.asarray(dr.cd_off), np.asarray(dr.cd_on))
+        row["drn"], row["drstep"] = len(dr.mach), uniform_step(dr.mach)
+    prog = st.attitude_program
+    if prog is not None:
+        row["ap0"] = tables.add(prog.time, np.radians(prog.elevation), np.radians(prog.azimuth))
+        row["apn"] = len(prog.time)
+    burnt_mass = min(th.burnt, st.propellant_mass)
+    return st.isp * g0 * math.log(m_ign / (m_ign - burnt_mass)) if burnt_mass > 0 else 0.0
 
 
-def _cat(parts: list[np.ndarray]) -> np.ndarray:
-    return np.concatenate(parts) if parts else np.zeros(1)
+def start_state(start: InFlight, r_site: float, latitude: float, azimuth: float) -> tuple[float, ...]:
+    """Position relative to the pad and ground velocity (pad frame) of a start in flight.
+
+    The start is ``downrange`` along the launch plane and ``crossrange`` to its right, over the
+    ground at the site's radius; its velocity has the flight-path angle and the heading given
+    (by default along the launch plane, the thesis's flight).
+    """
+    th, ph = start.downrange / r_site, start.crossrange / r_site
+    u = np.array([math.cos(ph) * math.cos(th), math.cos(ph) * math.sin(th), -math.sin(ph)])
+    r = (r_site + start.altitude) * u
+    if start.heading is None:
+        hor = np.cross([0.0, 0.0, 1.0], u)
+    else:
+        ax = pad_axes(latitude, azimuth)
+        east = np.cross(ax.pole, u)
+        if np.linalg.norm(east) < 1e-12:
+            east = np.asarray(ax.east) - (u @ np.asarray(ax.east)) * u
+        east /= np.linalg.norm(east)
+        north = np.cross(u, east)
+        psi = math.radians(start.heading)
+        hor = math.sin(psi) * east + math.cos(psi) * north
+    hor = hor / np.linalg.norm(hor)
+    g = math.radians(start.flight_path_angle)
+    v = start.speed * (math.cos(g) * hor + math.sin(g) * u)
+    return (float(r[0] - r_site), float(r[1]), float(r[2]), float(v[0]), float(v[1]), float(v[2]))
 
 
 def pack(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings: Settings,
          start: InFlight | None = None) -> Packed:
-    """Build the core's arrays for one run."""
+    """Build the core's named data for one run."""
     warn: list[str] = []
     g0 = planet.g0
     masses = vehicle.ignition_masses()
-    S = np.zeros((len(vehicle.stages), d.S_SIZE))
-    curves: list[tuple[np.ndarray, np.ndarray]] = []
-    tables: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+    stages = np.zeros(len(vehicle.stages), STAGE)
+    tables = _Tables()
+    dv = 0.0
     for i, (st, m_ign) in enumerate(zip(vehicle.stages, masses, strict=True)):
-        row = S[i]
-        row[d.S_ISP], row[d.S_AREA], row[d.S_M0] = st.isp, st.area, m_ign
-        row[d.S_DELAY] = st.ignition_delay
-        _propulsion(i, st, m_ign, g0, row, curves, warn)
-        _aero(st, row, tables)
-    P = np.zeros(d.P_SIZE)
-    P[d.P_RADIUS], P[d.P_G0], P[d.P_GRAV] = planet.radius, g0, GRAVITY_MODELS[planet.gravity]
-    P[d.P_SITE_ALT] = site.altitude
-    elev = math.radians(launch.elevation)
-    P[d.P_ELEV], P[d.P_RAIL_H] = elev, launch.rail_length * math.sin(elev)
-    P[d.P_TURN], P[d.P_KICK] = launch.turn_altitude, math.radians(launch.pitchover)
-    P[d.P_ATM] = ATMOSPHERES[site.atmosphere]
-    P[d.P_RHO0], P[d.P_HSCALE], P[d.P_TCONST] = site.sea_level_density, site.scale_height, site.temperature
-    P[d.P_TMAX], P[d.P_UNTIL], P[d.P_MINPERI] = settings.max_time, Until[settings.until.upper()], settings.min_perigee
-    P[d.P_MU] = planet.mu
-    lat, az = math.radians(site.latitude), math.radians(launch.azimuth)
-    P[d.P_VROT_IN] = planet.rotation_rate * math.cos(lat) * math.sin(az)
-    P[d.P_VROT_CROSS] = planet.rotation_rate * math.cos(lat) * math.cos(az)
-    if start is not None:
-        P[d.P_START], P[d.P_V0], P[d.P_GAM0] = 1.0, start.speed, math.radians(start.flight_path_angle)
-        P[d.P_H0], P[d.P_X0] = start.altitude, start.downrange
-    if site.atmosphere == "thesis":
-        LAY = thesis_layers(site.altitude, site.temperature, site.density, planet.radius, g0)
+        dv += _stage_row(i, st, m_ign, g0, stages[i], tables, warn)
+    wind = site.wind
+    if wind is not None:
+        wz = wind.sea_level_altitudes(site.altitude)
+        wind0, wind_n, wind_step, w_max = tables.add(wz, wind.east, wind.north), len(wz), uniform_step(wz), wind.max_speed
     else:
-        LAY = np.zeros((1, 4))
-    return Packed(P=P, S=S, CT=_cat([c[0] for c in curves]), CF=_cat([c[1] for c in curves]),
-                  DM=_cat([t[0] for t in tables]), DOFF=_cat([t[1] for t in tables]),
-                  DON=_cat([t[2] for t in tables]), LAY=LAY, warnings=tuple(warn))
+        wind0, wind_n, wind_step, w_max = 0, 0, 0.0, 0.0
+    lat, az, el = math.radians(site.latitude), math.radians(launch.azimuth), math.radians(launch.elevation)
+    axes = pad_axes(lat, az)
+    omega = planet.rotation_rate
+    r_site = planet.radius + site.altitude
+    if start is not None:
+        s = start_state(start, r_site, lat, az)
+        v0 = math.sqrt(s[3] ** 2 + s[4] ** 2 + s[5] ** 2)
+    else:
+        s, v0 = (0.0,) * 6, 0.0
+    attitude = ATTITUDES[launch.attitude]
+    tab = get_tab(get_method(settings.method))
+    in_main = threading.current_thread() is threading.main_thread()
+    if site.atmosphere == "thesis":
+        layers = thesis_layers(site.altitude, site.temperature, site.density, planet.radius, g0)
+        lay0, lay_n = tables.add(layers.reshape(-1)), len(layers)
+    else:
+        lay0, lay_n = 0, 0
+    e: dict[str, Any] = {}
+    e["radius"], e["g0"], e["gravity"], e["j2"], e["mu"] = planet.radius, g0, GRAVITY_MODELS[planet.gravity], \
+        planet.j2, planet.mu
+    e["r_site"], e["site_alt"], e["spin"] = r_site, site.altitude, omega != 0.0
+    e["wx"], e["wy"], e["wz"] = omega * axes.pole[0], omega * axes.pole[1], omega * axes.pole[2]
+    e["kx"], e["ky"], e["kz"] = axes.pole
+    e["ex0"], e["ey0"], e["ez0"] = axes.east
+    e["elev"], e["rail_h"], e["turn_alt"] = el, launch.rail_length * math.sin(el), launch.turn_altitude
+    e["kick"], e["azimuth"], e["attitude"], e["weathercock"] = math.radians(launch.pitchover), az, attitude, \
+        launch.weathercock_rate
+    e["atm"], e["rho0"], e["hscale"], e["tconst"] = ATMOSPHERES[site.atmosphere], site.sea_level_density, \
+        site.scale_height, site.temperature
+    e["lay0"], e["lay_n"], e["wind_n"], e["wind0"], e["wind_step"] = lay0, lay_n, wind_n, wind0, wind_step
+    e["n_state"] = N_STATE_BODY if attitude == WEATHERCOCK else N_STATE
+    e["t_max"], e["until"], e["min_perigee"] = settings.max_time, int(Until[settings.until.upper()]), \
+        settings.min_perigee
+    e["v_limit"] = 10.0 * (v0 + dv + w_max + math.sqrt(2.0 * g0 * planet.radius) + abs(omega) * r_site) \
+        + V_LIMIT_MARGIN
+    e["start"] = start is not None
+    e["s_px"], e["s_py"], e["s_pz"], e["s_vx"], e["s_vy"], e["s_vz"] = s
+    e["h0"] = settings.step if not tab.adaptive else min(settings.step, 1e-3)
+    e["h_max"], e["rtol"], e["atol"] = settings.max_step, settings.rtol, settings.atol
+    e["orbit_rtol"], e["orbit_atol"], e["max_steps"] = settings.orbit_rtol, settings.orbit_atol, settings.max_steps
+    e["record"], e["output_step"], e["max_points"] = settings.record, settings.output_step, settings.max_points
+    e["check_signals"], e["clear_error"] = (CHECK_SIGNALS, CLEAR_ERROR) if in_main else (0, 0)
+    values = EnvValues(**e)
+    env = np.array([values], dtype=ENV).view(np.recarray)
+    return Packed(env=env, values=values, tab=tab, stages=stages.view(np.recarray), data=tables.array(), warnings=tuple(warn), delta_v=dv)

@@ -8,14 +8,44 @@ from typing import Any
 import numpy as np
 
 from rocketperf._json import json_ready
+from rocketperf.dynamics import AUX_NAMES
+from rocketperf.models import frame as fr
 
-#: Columns of a state, in order.
+#: Columns of a state, in order (the thesis's state, derived from the 3-D one).
 STATE = ("mass", "speed", "flight_path_angle", "altitude", "downrange")
+#: Series computed on demand from the positions and velocities (see :class:`Flight`).
+TRACK = ("crossrange", "east", "north", "latitude", "longitude", "heading")
+
+
+@dataclass(frozen=True)
+class Frame:
+    """Where the pad frame is (docs/model.md): the site and launch direction, the planet's turn.
+
+    Angles [rad]; ``pole``, ``east0`` and ``omega`` in pad-frame components.
+    """
+
+    latitude: float
+    longitude: float
+    azimuth: float
+    r_site: float
+    pole: tuple[float, float, float]
+    east0: tuple[float, float, float]
+    omega: tuple[float, float, float]
+
+    def inertial_velocity(self, r: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Ground velocity plus the ground's own, ``v + omega x r`` (rows of vectors)."""
+        out: np.ndarray = np.asarray(v) + np.cross(np.asarray(self.omega), np.asarray(r))
+        return out
 
 
 @dataclass(frozen=True)
 class Event:
-    """Something that happened at an instant.  Angles in radians here."""
+    """Something that happened at an instant.  Angles in radians here.
+
+    ``position`` (from the planet's centre) and ``velocity`` (relative to the ground) are the
+    pad-frame vectors of the state; ``frame`` says where that frame is.  The other quantities
+    of the place (:attr:`crossrange`, :attr:`latitude`, ...) are computed from them.
+    """
 
     kind: str
     stage: int | None
@@ -25,10 +55,63 @@ class Event:
     flight_path_angle: float
     altitude: float
     downrange: float
+    position: tuple[float, float, float] = (math.nan, math.nan, math.nan)
+    velocity: tuple[float, float, float] = (math.nan, math.nan, math.nan)
+    frame: Frame | None = field(default=None, repr=False, compare=False)
 
     def as_dict(self) -> dict[str, Any]:
-        """JSON form (flight-path angle in degrees)."""
+        """JSON form (flight-path angle in degrees): the thesis's state."""
         return {"kind": self.kind, "stage": self.stage, **_state(self)}
+
+    def _track(self) -> dict[str, float]:
+        f = self.frame
+        if f is None:
+            return dict.fromkeys(TRACK, math.nan)
+        r = np.array([self.position])
+        v = np.array([self.velocity])
+        east, north = fr.ground_offsets(r, f.r_site, f.azimuth)
+        lat, lon = fr.latitude_longitude(r, f.latitude, f.longitude, f.azimuth)
+        return {"crossrange": float(fr.crossrange(r, f.r_site)[0]), "east": float(east[0]), "north": float(north[0]),
+                "latitude": float(lat[0]), "longitude": float(lon[0]),
+                "heading": float(fr.heading(r, v, f.pole, f.east0, f.azimuth)[0])}
+
+    @property
+    def crossrange(self) -> float:
+        """[m] to the right of the launch plane, over the ground."""
+        return self._track()["crossrange"]
+
+    @property
+    def east(self) -> float:
+        """[m] east of the pad (azimuthal equidistant)."""
+        return self._track()["east"]
+
+    @property
+    def north(self) -> float:
+        """[m] north of the pad (azimuthal equidistant)."""
+        return self._track()["north"]
+
+    @property
+    def latitude(self) -> float:
+        """[rad] geocentric latitude."""
+        return self._track()["latitude"]
+
+    @property
+    def longitude(self) -> float:
+        """[rad] longitude."""
+        return self._track()["longitude"]
+
+    @property
+    def heading(self) -> float:
+        """[rad] of the ground velocity, clockwise from local north."""
+        return self._track()["heading"]
+
+    def track_dict(self) -> dict[str, Any]:
+        """JSON form of where the event is: ``crossrange``, ``east``, ``north`` [m], ``latitude``,
+        ``longitude``, ``heading`` [deg]."""
+        t = self._track()
+        return {"kind": self.kind, "time": self.time, "crossrange": t["crossrange"], "east": t["east"],
+                "north": t["north"], "latitude": math.degrees(t["latitude"]),
+                "longitude": math.degrees(t["longitude"]), "heading": math.degrees(t["heading"])}
 
 
 def _state(e: Event) -> dict[str, float]:
@@ -45,7 +128,11 @@ class Maximum:
 
 @dataclass(frozen=True)
 class Orbit:
-    """Two-body elements at final cutoff (altitudes above sea level)."""
+    """Two-body elements at final cutoff (altitudes above sea level).
+
+    ``inclination``, ``raan`` (right ascension of the ascending node, from the prime meridian
+    at liftoff, eastwards) and ``argument_of_perigee`` [rad] orient the orbit: docs/orbit.md.
+    """
 
     semi_major_axis: float
     eccentricity: float
@@ -54,10 +141,22 @@ class Orbit:
     period: float | None
     energy: float
     in_orbit: bool
+    inclination: float = math.nan
+    raan: float = math.nan
+    argument_of_perigee: float = math.nan
 
     def as_dict(self) -> dict[str, Any]:
-        """JSON form: the fields, a non-finite float (an unbound orbit's apogee) as None."""
-        out: dict[str, Any] = json_ready(dict(self.__dict__))
+        """JSON form of the size and shape: the fields, a non-finite float (an unbound orbit's
+        apogee) as None.  The orientation is :meth:`orientation`."""
+        d = {k: v for k, v in self.__dict__.items() if k not in ("inclination", "raan", "argument_of_perigee")}
+        out: dict[str, Any] = json_ready(d)
+        return out
+
+    def orientation(self) -> dict[str, Any]:
+        """JSON form of the orbit's plane [deg]: ``inclination``, ``raan``, ``argument_of_perigee``."""
+        out: dict[str, Any] = json_ready({"inclination": math.degrees(self.inclination),
+                                          "raan": math.degrees(self.raan),
+                                          "argument_of_perigee": math.degrees(self.argument_of_perigee)})
         return out
 
 
@@ -65,11 +164,17 @@ class Orbit:
 class Flight:
     """A flown trajectory.
 
-    Arrays (one entry a recorded point, SI, angle in radians): ``time``,
-    ``mass``, ``speed``, ``flight_path_angle``, ``altitude`` (above the site),
-    ``downrange``, ``mach``, ``dynamic_pressure``, ``thrust``, ``drag``,
-    ``acceleration`` (dv/dt), ``density``, ``stage`` (1 = bottom), ``radius`` (from the
-    planet's centre) and ``inertial_speed`` (ground speed plus the ground's rotation).
+    Arrays (one entry a recorded point, SI, angles in radians): ``time``, ``mass``, ``speed``
+    (relative to the ground), ``flight_path_angle``, ``altitude`` (above the site),
+    ``downrange`` (along the launch azimuth's great circle), ``mach``, ``dynamic_pressure``,
+    ``thrust``, ``drag``, ``acceleration`` (d speed/dt), ``density``, ``air_speed``,
+    ``wind_east``, ``wind_north``, ``stage`` (1 = bottom), ``radius`` (from the planet's centre),
+    ``inertial_speed`` (ground velocity plus the ground's own), ``position`` and ``velocity``
+    (N x 3, the pad frame: :class:`Frame`), and, computed when first read, ``crossrange``,
+    ``east``, ``north``, ``latitude``, ``longitude`` and ``heading``.  The series are the
+    integrator's interpolant every ``output_step`` seconds (doubled as often as needed to keep at
+    most ``Settings.max_points``) plus the events, or the steps of a fixed-step method.
+    ``status`` says how the run ended: ``"ok"``, ``"step_limit"`` or ``"step_underflow"``.
 
     Two flights compare equal only when they are the same object (``eq=False``): the
     arrays have no one truth value to compare fields by.
@@ -93,14 +198,36 @@ class Flight:
     orbit: Orbit | None
     warnings: tuple[str, ...]
     counts: dict[str, int] = field(default_factory=dict)
+    position: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    velocity: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    frame: Frame | None = None
+    output_step: float = math.nan
+    status: str = "ok"
+    _derived: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
 
     def __getattr__(self, name: str) -> np.ndarray:
-        from rocketperf.flight import AUX_NAMES
         if name in STATE:
             return self.states[:, STATE.index(name)]
         if name in AUX_NAMES:
             return self.aux[:, AUX_NAMES.index(name)]
+        if name in TRACK:
+            return self._track()[name]
         raise AttributeError(name)
+
+    def _track(self) -> dict[str, np.ndarray]:
+        d = self.__dict__["_derived"]
+        if not d:
+            f = self.frame
+            r, v = self.position, self.velocity
+            if f is None or len(r) == 0:
+                empty = np.zeros(len(r))
+                d.update(dict.fromkeys(TRACK, empty))
+                return d
+            d["crossrange"] = fr.crossrange(r, f.r_site)
+            d["east"], d["north"] = fr.ground_offsets(r, f.r_site, f.azimuth)
+            d["latitude"], d["longitude"] = fr.latitude_longitude(r, f.latitude, f.longitude, f.azimuth)
+            d["heading"] = fr.heading(r, v, f.pole, f.east0, f.azimuth)
+        return d
 
     def find(self, kind: str, stage: int | None = None) -> list[Event]:
         """Events of ``kind`` (and ``stage`` when given), in time order."""
@@ -124,6 +251,7 @@ class Flight:
         def mx(m: Maximum) -> dict[str, float]:
             return {"time": m.time, "value": m.value}
 
+        imp = self.impact
         return {
             "name": self.name,
             "method": self.method,
@@ -134,10 +262,15 @@ class Flight:
             "max_dynamic_pressure": mx(self.max_dynamic_pressure),
             "max_acceleration": mx(self.max_acceleration),
             "stages": [{"stage": e.stage, **_state(e)} for e in self.find("burnout")],
-            "impact": None if self.impact is None else _state(self.impact),
+            "impact": None if imp is None else _state(imp),
             "events": [e.as_dict() for e in self.events],
             "final": _state(self.final),
             "orbit": None if self.orbit is None else self.orbit.as_dict(),
+            "orbit_plane": None if self.orbit is None else self.orbit.orientation(),
+            "positions": [e.track_dict() for e in self.events],
+            "final_position": self.final.track_dict(),
+            "impact_point": None if imp is None else {"downrange": imp.downrange, **{
+                k: v for k, v in imp.track_dict().items() if k not in ("kind", "time", "heading")}},
             "planet": dict(self.planet),
             "warnings": list(self.warnings),
         }

@@ -37,10 +37,14 @@ class Settings:
     max_time : float  [s] the run stops here at the latest (thesis: 8000 s)
     until : str  one of impact, apogee, burnout (final stage), orbit
     min_perigee : float  [m] above sea level for a run to count as in orbit
-    max_step : float  [s] largest step of the adaptive methods (inf: no limit); a smaller one
-        gives a finer time series for plots and CSV, not a more accurate result
+    max_step : float  [s] largest step of the adaptive methods (inf: no limit)
     record : bool  keep the time series (False: events and maxima only)
     max_steps : int  safety limit on the number of steps
+    output_step : float  [s] interval of the time series of the adaptive methods, read from
+        their own interpolant (it does not change the steps, so not the answer); the fixed-step
+        methods record their steps
+    max_points : int  most points of the time series kept: when full, every other point is
+        dropped and the interval doubled (memory stays flat however long the run)
     """
 
     method: str = DEFAULT_METHOD
@@ -55,6 +59,8 @@ class Settings:
     max_step: float = math.inf
     record: bool = True
     max_steps: int = 20_000_000
+    output_step: float = 0.05
+    max_points: int = 100_000
 
     def __post_init__(self) -> None:
         name = str(self.method).lower()
@@ -62,12 +68,17 @@ class Settings:
             raise InputError(f"simulation.method: unknown method {self.method!r}; "
                              f"choose one of {', '.join(METHODS)}")
         object.__setattr__(self, "method", name)
-        for key in ("step", "rtol", "atol", "orbit_rtol", "orbit_atol", "max_time"):
+        for key in ("step", "rtol", "atol", "orbit_rtol", "orbit_atol", "max_time", "output_step"):
             object.__setattr__(self, key, positive(f"simulation.{key}", getattr(self, key)))
         object.__setattr__(self, "min_perigee", non_negative("simulation.min_perigee", self.min_perigee))
         max_step = real(self.max_step)
         if max_step is None or not max_step > 0:  # inf allowed: no limit
             raise InputError(f"simulation.max_step: must be > 0, got {self.max_step!r}")
         object.__setattr__(self, "max_step", max_step)
+        for key in ("max_steps", "max_points"):
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int) or value < (16 if key == "max_points" else 1):
+                least = 16 if key == "max_points" else 1
+                raise InputError(f"simulation.{key}: must be a whole number >= {least}, got {value!r}")
         if self.until not in UNTIL_CHOICES:
             raise InputError(f"simulation.until: got {self.until!r}; choose one of {', '.join(UNTIL_CHOICES)}")

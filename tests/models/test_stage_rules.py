@@ -18,7 +18,6 @@ from rocketperf import (
     ThrustToWeight,
     Vehicle,
 )
-from rocketperf import dynamics as d
 from rocketperf.models.vehicle import stage_drag, stage_thrust
 from rocketperf.pack import pack
 
@@ -61,6 +60,6 @@ def test_pack_uses_the_same_rule():
     st = _stage(ThrustToWeight(ratio=4.0), thrust_scale=1.2, burn_time_scale=0.8, cd_scale=1.1)
     vehicle = Vehicle(stages=(st, _stage(ConstantThrust(thrust=900.0))))
     pk = pack(vehicle, Site(), Launch(), Planet(), Settings())
-    for row, stage, m in zip(pk.S, vehicle.stages, vehicle.ignition_masses(), strict=True):
+    for row, stage, m in zip(pk.stages, vehicle.stages, vehicle.ignition_masses(), strict=True):
         th, dr = stage_thrust(stage, m, G0), stage_drag(stage)
-        assert (row[d.S_THRUST], row[d.S_TBURN], row[d.S_CD]) == (th.thrust, th.burn_time, dr.cd_off)
+        assert (row["thrust"], row["tburn"], row["cd"]) == (th.thrust, th.burn_time, dr.cd_off)

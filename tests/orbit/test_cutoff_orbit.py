@@ -18,8 +18,8 @@ def test_one_orbit_at_cutoff():
         s = dataclasses.replace(settings, min_perigee=min_perigee)
         f = simulate(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, s)
         cut = f.find("burnout", len(cfg.vehicle.stages))[0]
-        orbit = cutoff_orbit(pack(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, s).P, cut.altitude,
-                             cut.speed, cut.flight_path_angle)
+        pk = pack(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, s)
+        orbit = cutoff_orbit(pk.values, f.frame, cut)
         assert orbit == f.orbit
         assert orbit.in_orbit == bool(f.find("orbit")) == (min_perigee < 1e9)
         row, why = fly_one(Base(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, s))

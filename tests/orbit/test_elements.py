@@ -162,20 +162,35 @@ def _to_orbit_vehicle() -> Vehicle:
 
 @pytest.mark.parametrize("latitude, azimuth", [(0.0, 90.0), (-39.26, 45.0), (28.5, 0.0)])
 def test_run_orbit_uses_the_launch_latitude_and_azimuth(latitude, azimuth):
-    """The Orbit of a run is ``elements`` of its final-cutoff state with the ground velocity
-    omega (R + z) cos(latitude) (sin(azimuth) along the flight, cos(azimuth) across it)."""
+    """The Orbit of a run is ``elements`` of its final-cutoff state with the ground's own velocity
+    omega x r added, at the cutoff point.
+
+    Since the 3-D core (issue 10) the rotation enters the flight itself, and the cutoff is
+    hundreds of km from the pad, at another latitude and heading: the ground velocity is taken
+    there, from the state's position vector (pad frame: up, downrange, left) and the rotation
+    vector omega (sin(lat), cos(lat) cos(az), cos(lat) sin(az)) written here.  Due east from the
+    equator the flight stays in the equator's plane, and the 2-D form with the site's
+    omega (R + z) cos(latitude) along the flight is exact: it is checked too."""
     planet = Planet(rotation_rate=7.292115e-5)
     site = Site(atmosphere="us1976", latitude=latitude)
     f = simulate(_to_orbit_vehicle(), site, Launch(turn_altitude=500.0, pitchover=5.0, azimuth=azimuth),
                  planet, Settings(until="burnout"))
     cut = f.find("burnout", 2)[0]
-    r = planet.radius + site.altitude + cut.altitude
-    w = planet.rotation_rate * r * math.cos(math.radians(latitude))
-    az = math.radians(azimuth)
-    el = elements(r, cut.speed, cut.flight_path_angle, planet.mu, w * math.sin(az), w * math.cos(az))
+    lat, az = math.radians(latitude), math.radians(azimuth)
+    omega = planet.rotation_rate * np.array([math.sin(lat), math.cos(lat) * math.cos(az), math.cos(lat) * math.sin(az)])
+    r_vec, v_in = np.array(cut.position), np.array(cut.velocity) + np.cross(omega, cut.position)
+    r = float(np.linalg.norm(r_vec))
+    speed = float(np.linalg.norm(v_in))
+    el = elements(r, speed, math.asin(float(r_vec @ v_in) / (r * speed)), planet.mu, 0.0, 0.0)
+    assert r == pytest.approx(planet.radius + site.altitude + cut.altitude, rel=1e-15)
     assert f.orbit is not None
     assert f.orbit.eccentricity == pytest.approx(el[ECC], rel=1e-12)
     assert f.orbit.semi_major_axis == pytest.approx(el[SMA], rel=1e-12)
     assert f.orbit.perigee_altitude == pytest.approx(el[R_PERIGEE] - planet.radius, rel=1e-12)
     assert f.orbit.energy == pytest.approx(el[ENERGY], rel=1e-12)
     assert f.planet == {"radius": planet.radius, "g0": planet.g0, "mu": planet.mu}
+    if latitude == 0.0 and azimuth == 90.0:
+        w = planet.rotation_rate * r * math.cos(lat)
+        el2 = elements(r, cut.speed, cut.flight_path_angle, planet.mu, w * math.sin(az), w * math.cos(az))
+        assert f.orbit.eccentricity == pytest.approx(el2[ECC], rel=1e-12)
+        assert f.orbit.energy == pytest.approx(el2[ENERGY], rel=1e-12)

@@ -35,6 +35,11 @@ class Tableau:
     e : ndarray
         Error weights over the stages plus the FSAL stage ``f(t+h, y_new)``;
         for DOP853 these are E5 and ``e3`` holds E3 (Hairer's two-estimate norm).
+    interpolant : str
+        The method's own dense output: ``"none"`` (fixed-step methods: their records are
+        their steps), ``"rk45"`` (Dormand-Prince's quartic, SciPy's ``P``: ``dense_P``) or
+        ``"dop853"`` (Hairer's degree-7 CONTD8: three more stages ``dense_A``/``dense_c`` and
+        the weights ``dense_D``).
     """
 
     name: str
@@ -47,6 +52,11 @@ class Tableau:
     error_order: int = 0
     e: np.ndarray = field(default_factory=lambda: np.zeros(0))
     e3: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    interpolant: str = "none"
+    dense_A: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    dense_c: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    dense_D: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    dense_P: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
 
     @property
     def stages(self) -> int:
@@ -117,6 +127,17 @@ RK45 = Tableau(
     adaptive=True,
     error_order=4,
     e=np.array([-71 / 57600, 0, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525, 1 / 40]),
+    interpolant="rk45",
+    # SciPy's RK45.P (scipy/integrate/_ivp/rk.py, BSD-3-Clause, as dop853_coefficients.py):
+    # y(t + x h) = y + h sum_j (K^T P)[:, j] x^(j+1) over the 6 stages and the FSAL stage.
+    dense_P=np.array([
+        [1, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432],
+        [0, 0, 0, 0],
+        [0, 131558114200 / 32700410799, -68118460800 / 10900136933, 87487479700 / 32700410799],
+        [0, -1754552775 / 470086768, 14199869525 / 1410260304, -10690763975 / 1880347072],
+        [0, 127303824393 / 49829197408, -318862633887 / 49829197408, 701980252875 / 199316789632],
+        [0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844],
+        [0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423]]),
 )
 
 DOP853 = Tableau(
@@ -130,6 +151,10 @@ DOP853 = Tableau(
     error_order=7,
     e=_dop.E5.copy(),
     e3=_dop.E3.copy(),
+    interpolant="dop853",
+    dense_A=_dop.A[13:16, :16].copy(),
+    dense_c=_dop.C[13:16].copy(),
+    dense_D=_dop.D.copy(),
 )
 
 #: Every method by name; the first adaptive entry, DOP853, is the default.

@@ -8,6 +8,7 @@ import numpy as np
 from rocketperf._jit import jit_inline
 from rocketperf.errors import InputError
 from rocketperf.models._checks import non_negative
+from rocketperf.models._tables import table_value, uniform_step
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -53,36 +54,14 @@ Aero = DragProfile | ConstantCD
 
 
 @jit_inline
-def table_cd(mach: float, machs: np.ndarray, cds: np.ndarray, start: int, n: int,
-             step: float) -> float:
-    """CD at ``mach`` from rows ``start:start+n``: linear between rows, ends held (ERRATA drag.m).
+def table_cd(mach: float, data: np.ndarray, x0: int, y0: int, n: int, step: float) -> float:
+    """CD at ``mach`` from a table of ``n`` rows in ``data`` (Mach at ``x0``, CD at ``y0``):
+    linear between rows, ends held (ERRATA drag.m).
 
     ``step`` > 0 says the rows are evenly spaced by ``step`` in Mach (found by
     :func:`uniform_step`): the row is then found by division, not by search.
     """
-    if mach <= machs[start]:
-        return float(cds[start])
-    last = start + n - 1
-    if mach >= machs[last]:
-        return float(cds[last])
-    if step > 0.0:
-        lo = min(start + int((mach - machs[start]) / step), last - 1)
-        w = (mach - machs[lo]) / (machs[lo + 1] - machs[lo])
-        return float(cds[lo] + w * (cds[lo + 1] - cds[lo]))
-    lo, hi = start, last
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if machs[mid] <= mach:
-            lo = mid
-        else:
-            hi = mid
-    w = (mach - machs[lo]) / (machs[hi] - machs[lo])
-    return float(cds[lo] + w * (cds[hi] - cds[lo]))
+    return table_value(mach, data, x0, y0, n, step)
 
 
-def uniform_step(mach: np.ndarray) -> float:
-    """The Mach spacing when the rows are evenly spaced (to 1e-9 relative), else 0."""
-    if len(mach) < 3:
-        return 0.0
-    d = np.diff(mach)
-    return float(d[0]) if np.all(np.abs(d - d[0]) <= 1e-9 * d[0]) else 0.0
+__all__ = ["Aero", "ConstantCD", "DragProfile", "table_cd", "uniform_step"]

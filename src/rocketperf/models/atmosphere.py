@@ -60,21 +60,40 @@ def thesis_layers(site_altitude: float, temperature: float, density: float,
 
 
 @jit_inline
+def thesis_air_flat(H: float, data: np.ndarray, at: int, n: int, g0: float) -> tuple[float, float]:
+    """:func:`thesis_air` of a layer table stored flat, row after row, ``n`` rows at ``data[at:]``."""
+    i = 0
+    while i + 1 < n and H >= data[at + 4 * (i + 1)]:
+        i += 1
+    if H >= THESIS_TOP:
+        j = at + 4 * (n - 1)
+        T_top, _ = _layer_state(data[j + 1], data[j + 3], data[j + 2], THESIS_TOP - data[j], g0)
+        return T_top, 0.0
+    j = at + 4 * i
+    return _layer_state(data[j + 1], data[j + 3], data[j + 2], H - data[j], g0)
+
+
+@jit_inline
 def thesis_air(H: float, layers: np.ndarray, g0: float) -> tuple[float, float]:
     """Temperature [K] and density [kg/m^3] at geopotential altitude ``H`` [m].
 
     Below the site the first layer is extended; above 105 km the density is 0
     and the temperature is held at its 105 km value (finite speed of sound).
     """
-    n = layers.shape[0]
-    i = 0
-    while i + 1 < n and H >= layers[i + 1, 0]:
-        i += 1
-    if H >= THESIS_TOP:
-        T_top, _ = _layer_state(layers[n - 1, 1], layers[n - 1, 3], layers[n - 1, 2],
-                                THESIS_TOP - layers[n - 1, 0], g0)
-        return T_top, 0.0
-    return _layer_state(layers[i, 1], layers[i, 3], layers[i, 2], H - layers[i, 0], g0)
+    flat = np.ascontiguousarray(layers).reshape(layers.size)
+    return thesis_air_flat(H, flat, 0, layers.shape[0], g0)
+
+
+@jit_inline
+def air_flat(z: float, kind: int, data: np.ndarray, at: int, n: int, radius: float, g0: float,
+             rho0: float, scale_height: float, t_const: float) -> tuple[float, float]:
+    """:func:`air` with the thesis layers stored flat (``n`` rows at ``data[at:]``)."""
+    if kind == 0:
+        return thesis_air_flat(radius * z / (radius + z), data, at, n, g0)
+    if kind == 1:
+        T, _, rho = us1976(z)
+        return T, rho
+    return t_const, rho0 * math.exp(-z / scale_height)
 
 
 @jit_inline
@@ -85,12 +104,8 @@ def air(z: float, kind: int, layers: np.ndarray, radius: float, g0: float,
     ``kind`` is a code from :data:`ATMOSPHERES`; ``layers`` feeds the thesis
     model, ``rho0``/``scale_height``/``t_const`` the exponential one.
     """
-    if kind == 0:
-        return thesis_air(radius * z / (radius + z), layers, g0)
-    if kind == 1:
-        T, _, rho = us1976(z)
-        return T, rho
-    return t_const, rho0 * math.exp(-z / scale_height)
+    flat = np.ascontiguousarray(layers).reshape(layers.size)
+    return air_flat(z, kind, flat, 0, layers.shape[0], radius, g0, rho0, scale_height, t_const)
 
 
 @jit_inline

@@ -98,11 +98,15 @@ def curve_burn_time(times: np.ndarray, thrusts: np.ndarray, propellant: float, i
 
 
 @jit_inline
-def segment_thrust(tau: float, times: np.ndarray, thrusts: np.ndarray, lo: int) -> float:
-    """Thrust [N] at ``tau`` [s] after ignition on the curve segment ``lo .. lo + 1``."""
-    w = (tau - times[lo]) / (times[lo + 1] - times[lo])
+def segment_thrust(tau: float, data: np.ndarray, t0: int, f0: int, lo: int) -> float:
+    """Thrust [N] at ``tau`` [s] after ignition on the curve segment ``lo .. lo + 1``.
+
+    The curve's times are at ``data[t0:]``, its thrusts at ``data[f0:]``.
+    """
+    ta, tb = data[t0 + lo], data[t0 + lo + 1]
+    w = (tau - ta) / (tb - ta)
     w = min(1.0, max(0.0, w))
-    return float(thrusts[lo] + w * (thrusts[lo + 1] - thrusts[lo]))
+    return float(data[f0 + lo] + w * (data[f0 + lo + 1] - data[f0 + lo]))
 
 
 __all__ = [

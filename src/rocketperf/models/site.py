@@ -7,7 +7,9 @@ from rocketperf import constants as C
 from rocketperf.errors import InputError
 from rocketperf.models._checks import finite, in_range, non_negative, positive
 from rocketperf.models.atmosphere import ATMOSPHERES
-from rocketperf.models.gravity import GRAVITY_MODELS
+from rocketperf.models.attitude import ATTITUDES
+from rocketperf.models.gravity import GRAVITY_MODELS, J2_EARTH
+from rocketperf.models.wind import Wind
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -21,7 +23,9 @@ class Site:
     density : float  [kg/m^3] at the site
     atmosphere : str  a name in :data:`ATMOSPHERES`
     sea_level_density, scale_height : float  exponential model [kg/m^3], [m]
-    latitude : float  [deg] (only for the Earth-rotation term of the orbit)
+    latitude, longitude : float  [deg] of the pad (geocentric, on the spherical planet): the
+        direction of the planet's axis and its rotation, J2, and the output latitudes
+    wind : Wind or None  the wind over the site (None: still air)
     """
 
     altitude: float = C.SATP_ALTITUDE
@@ -31,12 +35,17 @@ class Site:
     sea_level_density: float = 1.225
     scale_height: float = 8_500.0
     latitude: float = 0.0
+    longitude: float = 0.0
+    wind: Wind | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "altitude", finite("site.altitude", self.altitude))
         for key in ("temperature", "density", "sea_level_density", "scale_height"):
             object.__setattr__(self, key, positive(f"site.{key}", getattr(self, key)))
         object.__setattr__(self, "latitude", in_range("site.latitude", self.latitude, -90, 90))
+        object.__setattr__(self, "longitude", in_range("site.longitude", self.longitude, -360, 360))
+        if self.wind is not None and not isinstance(self.wind, Wind):
+            raise InputError(f"site.wind: expected a Wind, got {self.wind!r}")
         if self.atmosphere not in ATMOSPHERES:
             raise InputError(f"site.atmosphere: unknown model {self.atmosphere!r}; "
                              f"choose one of {', '.join(ATMOSPHERES)}")
@@ -52,7 +61,10 @@ class Launch:
     rail_length : float  [m]
     turn_altitude : float  [m] above the site where the gravity turn may begin (thesis hturn)
     pitchover : float  [deg] kick applied to the flight-path angle at the turn altitude
-    azimuth : float  [deg] from north (only for the Earth-rotation term of the orbit)
+    azimuth : float  [deg] clockwise from north: the direction of the rail and of the launch plane
+    attitude : str  after the turn begins: "turn" (thrust along the air-relative velocity),
+        "fixed" (the rail's direction) or "weathercock" (models/attitude.py)
+    weathercock_rate : float  [1/s] k of the "weathercock" attitude
     """
 
     elevation: float = 90.0
@@ -60,6 +72,8 @@ class Launch:
     turn_altitude: float = 0.0
     pitchover: float = 0.0
     azimuth: float = 90.0
+    attitude: str = "turn"
+    weathercock_rate: float = 0.0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "elevation",
@@ -71,6 +85,13 @@ class Launch:
             raise InputError(f"launch.pitchover: must be less than the elevation "
                              f"({self.elevation:g} deg), got {self.pitchover:g}")
         object.__setattr__(self, "azimuth", in_range("launch.azimuth", self.azimuth, 0.0, 360.0))
+        if self.attitude not in ATTITUDES:
+            raise InputError(f"launch.attitude: unknown mode {self.attitude!r}; "
+                             f"choose one of {', '.join(ATTITUDES)}")
+        object.__setattr__(self, "weathercock_rate",
+                           non_negative("launch.weathercock_rate", self.weathercock_rate))
+        if self.attitude == "weathercock" and self.weathercock_rate == 0.0:
+            raise InputError("launch.weathercock_rate: the weathercock attitude needs a rate > 0 [1/s]")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -81,19 +102,23 @@ class Planet:
     ----------
     radius : float  [m]
     g0 : float  [m/s^2] surface gravity, also Isp's reference
-    gravity : str  a name in :data:`GRAVITY_MODELS`
-    rotation_rate : float  [rad/s] used only to form the inertial velocity (0: the thesis)
+    gravity : str  a name in :data:`GRAVITY_MODELS` ("j2": inverse-square plus J2)
+    rotation_rate : float  [rad/s] about the axis through the poles (0: the thesis's Earth);
+        the flight is integrated in the planet's rotating frame
+    j2 : float  second zonal harmonic, used with gravity "j2" (default: Earth's)
     """
 
     radius: float = C.EARTH_RADIUS_THESIS
     g0: float = C.G0_STANDARD
     gravity: str = "inverse-square"
     rotation_rate: float = 0.0
+    j2: float = J2_EARTH
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "radius", positive("planet.radius", self.radius))
         object.__setattr__(self, "g0", positive("planet.g0", self.g0))
         object.__setattr__(self, "rotation_rate", finite("planet.rotation_rate", self.rotation_rate))
+        object.__setattr__(self, "j2", finite("planet.j2", self.j2))
         if self.gravity not in GRAVITY_MODELS:
             raise InputError(f"planet.gravity: unknown model {self.gravity!r}; "
                              f"choose one of {', '.join(GRAVITY_MODELS)}")
@@ -115,13 +140,17 @@ class InFlight:
     speed : float  [m/s] relative to the ground
     flight_path_angle : float  [deg] from the local horizontal
     altitude : float  [m] above the launch site
-    downrange : float  [m]
+    downrange : float  [m] along the launch azimuth's great circle
+    heading : float or None  [deg] of the velocity, clockwise from north (None: the launch azimuth)
+    crossrange : float  [m] to the right of the launch plane
     """
 
     speed: float
     flight_path_angle: float
     altitude: float
     downrange: float = 0.0
+    heading: float | None = None
+    crossrange: float = 0.0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "speed", non_negative("start.speed", self.speed))
@@ -129,3 +158,6 @@ class InFlight:
                            in_range("start.flight_path_angle", self.flight_path_angle, -90.0, 90.0))
         object.__setattr__(self, "altitude", positive("start.altitude", self.altitude))
         object.__setattr__(self, "downrange", finite("start.downrange", self.downrange))
+        object.__setattr__(self, "crossrange", finite("start.crossrange", self.crossrange))
+        if self.heading is not None:
+            object.__setattr__(self, "heading", finite("start.heading", self.heading))

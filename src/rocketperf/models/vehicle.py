@@ -10,6 +10,7 @@ import numpy as np
 from rocketperf.errors import InputError
 from rocketperf.models._checks import non_negative, positive
 from rocketperf.models.aero import Aero, ConstantCD, DragProfile
+from rocketperf.models.attitude import AttitudeProgram
 from rocketperf.models.propulsion import (
     ConstantThrust,
     Propulsion,
@@ -33,6 +34,8 @@ class Stage:
     thrust_scale, burn_time_scale, cd_scale : float
         Multipliers (1 = as given), used by dispersion studies.  ``burn_time_scale``
         stretches a thrust curve in time at constant total impulse.
+    attitude_program : AttitudeProgram or None  the body axis against time since ignition,
+        instead of the vehicle's attitude mode while this stage flies (models/attitude.py)
     """
 
     name: str = ""
@@ -47,6 +50,7 @@ class Stage:
     thrust_scale: float = 1.0
     burn_time_scale: float = 1.0
     cd_scale: float = 1.0
+    attitude_program: AttitudeProgram | None = None
 
     def __post_init__(self) -> None:
         w = f"stage {self.name}" if self.name else "stage"
@@ -55,6 +59,8 @@ class Stage:
             object.__setattr__(self, key, positive(f"{w}: {key}", getattr(self, key)))
         for key in ("payload_mass", "ignition_delay", "cd_scale"):
             object.__setattr__(self, key, non_negative(f"{w}: {key}", getattr(self, key)))
+        if self.attitude_program is not None and not isinstance(self.attitude_program, AttitudeProgram):
+            raise InputError(f"{w}: attitude_program must be an AttitudeProgram, got {self.attitude_program!r}")
 
     @staticmethod
     def area_from_diameter(diameter: float) -> float:

@@ -21,21 +21,21 @@ import numpy as np
 
 from rocketperf.constants import R_AIR
 from rocketperf.errors import InputError
-from rocketperf.flight import APOGEE, BURNOUT, IMPACT, NO_LIFTOFF, OK, STEP_LIMIT
 from rocketperf.models._checks import finite
 from rocketperf.models.site import Launch, Planet, Site
 from rocketperf.models.vehicle import Vehicle
+from rocketperf.models.wind import Wind, speed_direction
 from rocketperf.pack import pack
 from rocketperf.settings import Settings
-from rocketperf.simulation import cutoff_orbit, run_packed
+from rocketperf.simulation import FlightError, flight_of
 
 STAGE_KEYS = ("structure_mass", "propellant_mass", "payload_mass", "isp", "ignition_delay",
               "thrust_scale", "burn_time_scale", "cd_scale")
-OTHER_KEYS = ("launch.elevation", "launch.rail_length", "launch.turn_altitude",
-              "site.temperature", "site.density", "site.pressure")
-#: Results kept for each flight, in order.
+OTHER_KEYS = ("launch.elevation", "launch.rail_length", "launch.turn_altitude", "launch.azimuth",
+              "site.temperature", "site.density", "site.pressure", "wind.speed", "wind.direction")
+#: Results kept for each flight, in order (impact point: over the ground from the pad, [m]).
 RESULTS = ("apogee", "apogee_time", "max_speed", "max_mach", "max_dynamic_pressure",
-           "impact_downrange", "perigee_altitude")
+           "impact_downrange", "perigee_altitude", "impact_crossrange", "impact_east", "impact_north")
 PERCENTILES = (1, 5, 50, 95, 99)
 
 
@@ -116,6 +116,8 @@ class Base:
             return float(getattr(st, key))
         if name == "site.pressure":
             return self.site.density * R_AIR * self.site.temperature
+        if part == "wind":
+            return _wind_nominal(self.site.wind)[0 if key == "speed" else 1]
         return float(getattr(self.launch if part == "launch" else self.site, key))
 
     def with_values(self, values: Mapping[str, float]) -> Base:
@@ -128,8 +130,10 @@ class Base:
                 per_stage.setdefault(int(part.split(".")[1]) - 1, {})[key] = x
             elif part == "launch":
                 launch[key] = x
-            elif key != "pressure":
+            elif part == "site" and key != "pressure":
                 site[key] = x
+        if "wind.speed" in values or "wind.direction" in values:
+            site["wind"] = _wind_with(self.site.wind, values.get("wind.speed"), values.get("wind.direction"))
         if "site.pressure" in values:  # ideal gas at the (dispersed) site temperature
             site["density"] = values["site.pressure"] / (R_AIR * site.get("temperature", self.site.temperature))
         stages = list(self.vehicle.stages)
@@ -141,6 +145,30 @@ class Base:
                     self.planet, self.settings)
 
 
+def _wind_nominal(wind: Wind | None) -> tuple[float, float]:
+    """(speed [m/s], direction [deg]) that ``wind.speed`` and ``wind.direction`` disperse: a
+    constant wind's own, a profile's at its fastest row (0, 0 without wind)."""
+    if wind is None:
+        return 0.0, 0.0
+    i = int(np.argmax(np.hypot(wind.east, wind.north)))
+    speed, direction = speed_direction(wind.east[i], wind.north[i])
+    return float(speed), float(direction)
+
+
+def _wind_with(wind: Wind | None, speed: float | None, direction: float | None) -> Wind:
+    """The wind with ``wind.speed`` and ``wind.direction`` applied: a constant wind (or none) gets
+    that speed and direction; a profile is scaled so that its fastest row has that speed, and
+    turned so that that row blows from that direction."""
+    s0, d0 = _wind_nominal(wind)
+    s1 = s0 if speed is None else speed
+    d1 = d0 if direction is None else direction
+    if wind is None or len(wind.altitude) == 1:
+        return Wind.constant(s1, d1, name="wind")
+    if s1 < 0:
+        raise InputError(f"wind.speed: must be >= 0, got {s1:g}")
+    return wind.scaled(s1 / s0 if s0 > 0 else 0.0, d1 - d0)
+
+
 def sample(base: Base, dispersions: Iterable[Dispersion], n: int, seed: int | None) -> dict[str, np.ndarray]:
     """``{name: n samples}``, drawn in the order of ``dispersions``."""
     rng = np.random.default_rng(seed)
@@ -150,24 +178,29 @@ def sample(base: Base, dispersions: Iterable[Dispersion], n: int, seed: int | No
 def fly_one(base: Base) -> tuple[np.ndarray, str]:
     """The :data:`RESULTS` of one flight, and "" or the reason it failed."""
     row = np.full(len(RESULTS), np.nan)
-    pk = pack(base.vehicle, base.site, base.launch, base.planet, base.settings)
-    _, _, _, _, E, stats, _, status = run_packed(pk, base.settings)
-    if status == NO_LIFTOFF:
-        return row, "the vehicle does not lift off"
-    ap = E[E[:, 0] == APOGEE]
-    if len(ap):
-        best = ap[np.argmax(ap[:, 6])]
-        row[0], row[1] = best[6], best[2]
-    row[2], row[3], row[4] = stats[1], stats[3], stats[5]
-    imp = E[E[:, 0] == IMPACT]
-    if len(imp):
-        row[5] = imp[0, 7]
-    cut = E[(E[:, 0] == BURNOUT) & (E[:, 1] == len(base.vehicle.stages))]  # final cutoff
-    if len(cut) and base.planet.mu > 0:
-        row[6] = cutoff_orbit(pk.P, cut[0, 6], cut[0, 4], cut[0, 5]).perigee_altitude
-    if status == STEP_LIMIT:
+    try:
+        pk = pack(base.vehicle, base.site, base.launch, base.planet, base.settings)
+        f = flight_of(pk, base.vehicle, base.site, base.launch, base.planet, base.settings)
+    except FlightError as err:
+        return row, _reason(str(err), base.vehicle.name)
+    ap = f.apogee
+    if ap is not None:
+        row[0], row[1] = ap.altitude, ap.time
+    row[2], row[3], row[4] = f.max_speed.value, f.max_mach.value, f.max_dynamic_pressure.value
+    imp = f.impact
+    if imp is not None:
+        row[5] = imp.downrange
+        row[7], row[8], row[9] = imp.crossrange, imp.east, imp.north
+    if f.orbit is not None and base.planet.mu > 0:
+        row[6] = f.orbit.perigee_altitude
+    if f.status == "step_limit":
         return row, "step limit reached"
-    return row, "" if status == OK else "adaptive step size underflow"
+    return row, "" if f.status == "ok" else "adaptive step size underflow"
+
+
+def _reason(message: str, name: str) -> str:
+    """A flight error without the vehicle's name (it is the same for every flight)."""
+    return message[len(name) + 2:] if message.startswith(f"{name}: ") else message
 
 
 # The study being flown: set in this process for one job, in each worker process by

@@ -1,0 +1,68 @@
+"""Attitude after the rail: which way the thrust points.
+
+Modes (``Launch.attitude``, docs/model.md):
+
+- ``"turn"`` (default): the gravity turn in the air, thrust along the velocity relative to the
+  air (the thesis's turn when there is no wind);
+- ``"fixed"``: the body keeps the rail's elevation (less the pitchover kick) and the launch
+  azimuth, against the local horizontal and north where the vehicle is (RocketPy's 3-DOF
+  default on a flat Earth);
+- ``"weathercock"``: the body axis ``b`` turns towards the relative wind at the finite rate
+  ``weathercock_rate`` k [1/s], ``b' = k (v_a/|v_a| - (b . v_a/|v_a|) b)`` (RocketPy's
+  coefficient), and otherwise keeps its inertial direction;
+
+and, per stage, an :class:`AttitudeProgram`: a table of time since the stage's ignition ->
+elevation and azimuth of the body axis (as OpenTsiolkovsky's attitude file), linear between
+rows and held before the first and after the last; the stage flies it from its ignition (or
+from the turn, for the first stage) until the next stage takes over.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from rocketperf.errors import InputError
+
+#: Attitude modes (name -> code of the compiled core).
+ATTITUDES: dict[str, int] = {"turn": 0, "fixed": 1, "weathercock": 2}
+TURN, FIXED, WEATHERCOCK = 0, 1, 2
+#: The code of a stage flying its own program (whatever the vehicle's mode).
+PROGRAM = 3
+
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class AttitudeProgram:
+    """Body-axis elevation [deg] above the local horizontal and azimuth [deg] clockwise from
+    local north, against time since the stage's ignition [s]."""
+
+    time: np.ndarray
+    elevation: np.ndarray
+    azimuth: np.ndarray
+    name: str = "attitude program"
+
+    def __post_init__(self) -> None:
+        t = np.atleast_1d(np.asarray(self.time, dtype=np.float64))
+        el = np.atleast_1d(np.asarray(self.elevation, dtype=np.float64))
+        az = np.atleast_1d(np.asarray(self.azimuth, dtype=np.float64))
+        where = self.name
+        if t.ndim != 1 or len(t) < 1 or t.shape != el.shape or t.shape != az.shape:
+            raise InputError(f"{where}: needs at least one (time, elevation, azimuth) row, all of equal length")
+        if not all(np.all(np.isfinite(a)) for a in (t, el, az)):
+            raise InputError(f"{where}: times and angles must be finite numbers")
+        bad = np.nonzero(np.diff(t) <= 0)[0]
+        if len(bad):
+            i = int(bad[0]) + 1
+            raise InputError(f"{where}: time must increase, row {i + 1} ({t[i]:g} s) follows {t[i - 1]:g} s")
+        if t[0] < 0:
+            raise InputError(f"{where}: times must be >= 0 (time since the stage's ignition)")
+        if np.any(np.abs(el) > 90.0):
+            raise InputError(f"{where}: elevations must be in [-90, 90] deg")
+        object.__setattr__(self, "time", t)
+        object.__setattr__(self, "elevation", el)
+        object.__setattr__(self, "azimuth", az)
+
+    @classmethod
+    def constant(cls, elevation: float, azimuth: float) -> AttitudeProgram:
+        """One row: the same attitude throughout."""
+        return cls(time=np.zeros(1), elevation=np.array([elevation]), azimuth=np.array([azimuth]))

@@ -1,0 +1,107 @@
+"""Wind: a horizontal air velocity that depends on altitude (constant, or a profile table).
+
+Directions are meteorological: the direction the wind blows **from**, clockwise from north
+(a wind "from 270 deg" blows towards the east).  A profile is interpolated linearly in
+altitude in its east and north components (never in its direction: from 350 deg to 10 deg
+the wind turns through north, it does not swing back through south), and its first and last
+rows are held below and above the table.  Altitudes are above sea level unless
+``above = "site"``.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from rocketperf.errors import InputError
+from rocketperf.models._checks import finite, non_negative
+
+#: What the altitudes of a profile are measured from.
+REFERENCES = ("sea_level", "site")
+
+
+def components(speed: np.ndarray | float, direction: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
+    """East and north components [m/s] of a wind of ``speed`` [m/s] from ``direction`` [deg]."""
+    d = np.radians(np.asarray(direction, dtype=float))
+    s = np.asarray(speed, dtype=float)
+    return -s * np.sin(d), -s * np.cos(d)
+
+
+def speed_direction(east: np.ndarray | float, north: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
+    """Speed [m/s] and direction [deg, in [0, 360)] the wind blows from, of east/north components."""
+    e, n = np.asarray(east, dtype=float), np.asarray(north, dtype=float)
+    return np.hypot(e, n), np.mod(np.degrees(np.arctan2(-e, -n)), 360.0)
+
+
+@dataclass(frozen=True, kw_only=True, eq=False)
+class Wind:
+    """A wind profile: altitudes [m] (increasing) and east/north components [m/s] at each.
+
+    One row is a constant wind.  Build one with :meth:`constant` or :meth:`profile`.
+    """
+
+    altitude: np.ndarray
+    east: np.ndarray
+    north: np.ndarray
+    above: str = "sea_level"
+    name: str = "wind"
+
+    def __post_init__(self) -> None:
+        z = np.atleast_1d(np.asarray(self.altitude, dtype=np.float64))
+        e = np.atleast_1d(np.asarray(self.east, dtype=np.float64))
+        n = np.atleast_1d(np.asarray(self.north, dtype=np.float64))
+        where = self.name
+        if z.ndim != 1 or len(z) < 1 or z.shape != e.shape or z.shape != n.shape:
+            raise InputError(f"{where}: needs at least one (altitude, wind) row, all columns of equal length")
+        if not all(np.all(np.isfinite(a)) for a in (z, e, n)):
+            raise InputError(f"{where}: altitudes and wind components must be finite numbers")
+        bad = np.nonzero(np.diff(z) <= 0)[0]
+        if len(bad):
+            i = int(bad[0]) + 1
+            raise InputError(f"{where}: altitude must increase, row {i + 1} ({z[i]:g} m) follows {z[i - 1]:g} m")
+        if self.above not in REFERENCES:
+            raise InputError(f"{where}: above must be one of {', '.join(REFERENCES)}, got {self.above!r}")
+        object.__setattr__(self, "altitude", z)
+        object.__setattr__(self, "east", e)
+        object.__setattr__(self, "north", n)
+
+    @classmethod
+    def constant(cls, speed: float, direction: float, name: str = "wind") -> Wind:
+        """A wind of ``speed`` [m/s] from ``direction`` [deg] at every altitude."""
+        s = non_negative(f"{name}.speed", speed)
+        d = finite(f"{name}.direction", direction)
+        e, n = components(s, d)
+        return cls(altitude=np.zeros(1), east=np.atleast_1d(e), north=np.atleast_1d(n), name=name)
+
+    @classmethod
+    def profile(cls, altitude: np.ndarray, speed: np.ndarray, direction: np.ndarray, above: str = "sea_level",
+                name: str = "wind profile") -> Wind:
+        """A profile from rows of altitude [m], speed [m/s] and direction [deg] it blows from."""
+        s = np.atleast_1d(np.asarray(speed, dtype=float))
+        if np.any(s < 0):
+            raise InputError(f"{name}: wind speeds must be >= 0")
+        e, n = components(s, direction)
+        return cls(altitude=np.asarray(altitude, dtype=float), east=e, north=n, above=above, name=name)
+
+    @property
+    def max_speed(self) -> float:
+        """[m/s] the largest wind speed of the table (the interpolation never exceeds it)."""
+        return float(np.max(np.hypot(self.east, self.north)))
+
+    def at(self, altitude: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
+        """East and north components [m/s] at ``altitude`` [m, in the table's reference]."""
+        z = np.asarray(altitude, dtype=float)
+        return np.interp(z, self.altitude, self.east), np.interp(z, self.altitude, self.north)
+
+    def scaled(self, speed_scale: float = 1.0, turn: float = 0.0) -> Wind:
+        """The same profile with every speed times ``speed_scale`` and turned by ``turn`` [deg]
+        (clockwise): the dispersions ``wind.speed`` and ``wind.direction``."""
+        c, s = math.cos(math.radians(turn)), math.sin(math.radians(turn))
+        e = speed_scale * (c * self.east + s * self.north)
+        n = speed_scale * (-s * self.east + c * self.north)
+        return Wind(altitude=self.altitude, east=e, north=n, above=self.above, name=self.name)
+
+    def sea_level_altitudes(self, site_altitude: float) -> np.ndarray:
+        """[m] the table's altitudes above sea level."""
+        return self.altitude + (site_altitude if self.above == "site" else 0.0)
