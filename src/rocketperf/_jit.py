@@ -35,6 +35,8 @@ from numba.extending import intrinsic, overload
 
 #: What the compiled functions take and return, for the type checker (numba types them itself).
 Array: TypeAlias = npt.NDArray[np.float64]
+#: One record of a structured array (numba's Record; fields read and written as attributes).
+Record: TypeAlias = Any
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -77,7 +79,7 @@ _LOCATORS = [type(f"SourceKeyed{base.__name__}", (_SourceKeyed, base), {})
              for base in (caching.UserProvidedCacheLocator, caching.InTreeCacheLocator,
                           caching.UserWideCacheLocator)]
 for _cls in reversed(_LOCATORS):
-    caching.CacheImpl._locator_classes.insert(0, _cls)
+    caching.CacheImpl._locator_classes.insert(0, _cls)  # type: ignore[arg-type]
 
 _JIT = njit(cache=True, error_model="numpy")
 _JIT_INLINE = njit(cache=True, error_model="numpy", inline="always")
@@ -112,7 +114,7 @@ def _new_records_compiled(n: Any, dtype: Any) -> Any:
 
 
 @intrinsic
-def call_int(typingctx: Any, address: Any) -> Any:
+def _call_int(typingctx: Any, address: Any) -> Any:
     """``int f(void)`` at ``address`` (an integer), from compiled code."""
     sig = types.int32(types.intp)
 
@@ -124,7 +126,7 @@ def call_int(typingctx: Any, address: Any) -> Any:
 
 
 @intrinsic
-def call_void(typingctx: Any, address: Any) -> Any:
+def _call_void(typingctx: Any, address: Any) -> Any:
     """``void f(void)`` at ``address`` (an integer), from compiled code."""
     sig = types.none(types.intp)
 
@@ -135,6 +137,10 @@ def call_void(typingctx: Any, address: Any) -> Any:
 
     return sig, codegen
 
+
+#: ``call_int(address) -> int`` and ``call_void(address)``, as the type checker should see them.
+call_int = cast(Callable[[int], int], _call_int)
+call_void = cast(Callable[[int], None], _call_void)
 
 #: Addresses of ``PyErr_CheckSignals`` (runs the Python signal handlers; -1 when one raised)
 #: and ``PyErr_Clear``, for the compiled core (valid while it holds the GIL, as it always does).

@@ -26,7 +26,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from rocketperf._jit import Array, jit, jit_inline
+from rocketperf._jit import Array, Record, jit, jit_inline
 from rocketperf.models._tables import table_row
 from rocketperf.models.aero import table_cd
 from rocketperf.models.atmosphere import air_flat, speed_of_sound
@@ -141,7 +141,7 @@ MODE = np.dtype([
 
 
 @jit_inline
-def thrust(t: float, md: np.void, st: np.void, data: Array) -> float:
+def thrust(t: float, md: Record, st: Record, data: Array) -> float:
     """Thrust [N] at time ``t`` [s] (0 unless burning).
 
     A step never crosses a thrust-curve breakpoint, so the driver knows the curve segment
@@ -156,7 +156,7 @@ def thrust(t: float, md: np.void, st: np.void, data: Array) -> float:
 
 @jit
 def rates(t: float, m: float, px: float, py: float, pz: float, vx: float, vy: float, vz: float, b0: float,
-          b1: float, b2: float, env: np.void, st: np.void, md: np.void, data: Array) -> Rates:
+          b1: float, b2: float, env: Record, st: Record, md: Record, data: Array) -> Rates:
     """dy/dt at (t, y) and the auxiliary outputs there.
 
     ``y = (m, p, v, b)`` as floats (``b``, the body axis, only read with the weathercock
@@ -285,7 +285,7 @@ def rates(t: float, m: float, px: float, py: float, pz: float, vx: float, vy: fl
 
 
 @jit_inline
-def rates_into(t: float, y: Array, K: Array, row: int, env: np.void, stages: np.ndarray, md: np.void,
+def rates_into(t: float, y: Array, K: Array, row: int, env: Record, stages: np.ndarray, md: Record,
                data: Array, aux: Array) -> None:
     """:func:`rates` at (t, y): the derivative into ``K[row]``, the auxiliary outputs into ``aux``."""
     if y.shape[0] > N_STATE:
@@ -302,7 +302,7 @@ def rates_into(t: float, y: Array, K: Array, row: int, env: np.void, stages: np.
 
 
 @jit_inline
-def held_direction(rx: float, ry: float, md: np.void) -> tuple[float, float, float]:
+def held_direction(rx: float, ry: float, md: Record) -> tuple[float, float, float]:
     """The held direction at ``r`` (in the launch plane) of the RAIL phase."""
     r = math.sqrt(rx * rx + ry * ry)
     ux, uy = rx / r, ry / r

@@ -22,7 +22,7 @@ from enum import IntEnum
 
 import numpy as np
 
-from rocketperf._jit import Array, call_int, call_void, jit, jit_inline, new_records
+from rocketperf._jit import Array, Record, call_int, call_void, jit, jit_inline, new_records
 from rocketperf.dynamics import (
     A_ACC,
     A_MACH,
@@ -116,16 +116,16 @@ _BREAK, _BURNOUT, _IGNITE, _TMAX = 1, 2, 3, 4
 # ----------------------------------------------------------------------------- small helpers
 
 @jit_inline
-def _unwrap(y: Array, env: np.void, md: np.void) -> float:
+def _unwrap(y: Array, env: Record, md: Record) -> float:
     """[m] downrange of ``y``: the angle in the launch plane, unwrapped against the last one."""
     a = math.atan2(y[2], env.r_site + y[1])
     a += 2.0 * math.pi * round((md.theta - a) / (2.0 * math.pi))
     md.theta = a
-    return env.r_site * a
+    return float(env.r_site * a)
 
 
 @jit_inline
-def _event_value(ev: int, t: float, y: Array, env: np.void, stages: np.ndarray, md: np.void, data: Array) -> float:
+def _event_value(ev: int, t: float, y: Array, env: Record, stages: np.ndarray, md: Record, data: Array) -> float:
     """Event function, signed so that the event happens where it goes from <= 0 to > 0."""
     rx, ry, rz = env.r_site + y[1], y[2], y[3]
     if ev == LIFTOFF:  # thrust along the rail against the weight along it (held: no drag yet)
@@ -138,17 +138,17 @@ def _event_value(ev: int, t: float, y: Array, env: np.void, stages: np.ndarray, 
         dx, dy, _ = held_direction(rx, ry, md)
         return float(T + y[0] * (gx * dx + gy * dy))
     if ev == APOGEE:
-        return -(y[4] * rx + y[5] * ry + y[6] * rz) / math.sqrt(rx * rx + ry * ry + rz * rz)
+        return float(-(y[4] * rx + y[5] * ry + y[6] * rz) / math.sqrt(rx * rx + ry * ry + rz * rz))
     h = altitude(y[1], y[2], y[3], env.r_site)
     if ev == RAIL_EXIT:
-        return h - env.rail_h
+        return float(h - env.rail_h)
     if ev == TURN:
-        return h - env.turn_alt
+        return float(h - env.turn_alt)
     return -h  # IMPACT
 
 
 @jit_inline
-def _active(ev: int, md: np.void) -> bool:
+def _active(ev: int, md: Record) -> bool:
     phase = md.phase
     if phase == PAD:
         return ev == LIFTOFF
@@ -162,7 +162,7 @@ def _active(ev: int, md: np.void) -> bool:
 
 
 @jit
-def _record_event(E: np.ndarray, md: np.void, kind: int, stage: int, t: float, y: Array, env: np.void) -> None:
+def _record_event(E: np.ndarray, md: Record, kind: int, stage: int, t: float, y: Array, env: Record) -> None:
     n = md.nev
     if n < E.shape[0]:
         e = E[n]
@@ -173,7 +173,7 @@ def _record_event(E: np.ndarray, md: np.void, kind: int, stage: int, t: float, y
 
 
 @jit
-def _begin_turn(t: float, y: Array, E: np.ndarray, md: np.void, env: np.void, kick: bool) -> None:
+def _begin_turn(t: float, y: Array, E: np.ndarray, md: Record, env: Record, kick: bool) -> None:
     """The gravity turn begins: the kick turns the velocity down by ``env.kick`` (``kick``)."""
     md.turn_done = True
     md.phase = FREE
@@ -200,7 +200,7 @@ def _begin_turn(t: float, y: Array, E: np.ndarray, md: np.void, env: np.void, ki
 
 
 @jit
-def _zero_length_phases(t: float, y: Array, E: np.ndarray, md: np.void, env: np.void, stages: np.ndarray,
+def _zero_length_phases(t: float, y: Array, E: np.ndarray, md: Record, env: Record, stages: np.ndarray,
                         data: Array) -> None:
     """Liftoff, rail exit and turn that are due at once (e.g. no rail, turn altitude 0)."""
     if md.phase == PAD and _event_value(LIFTOFF, t, y, env, stages, md, data) > 0.0:
@@ -216,7 +216,7 @@ def _zero_length_phases(t: float, y: Array, E: np.ndarray, md: np.void, env: np.
 
 
 @jit
-def _on_state_event(ev: int, t: float, y: Array, E: np.ndarray, md: np.void, env: np.void) -> None:
+def _on_state_event(ev: int, t: float, y: Array, E: np.ndarray, md: Record, env: Record) -> None:
     """Apply state event ``ev`` found at (t, y)."""
     if ev == LIFTOFF:
         md.phase = RAIL
@@ -244,7 +244,7 @@ def _on_state_event(ev: int, t: float, y: Array, E: np.ndarray, md: np.void, env
 
 
 @jit
-def _ignite(t: float, y: Array, E: np.ndarray, md: np.void, stages: np.ndarray, env: np.void) -> None:
+def _ignite(t: float, y: Array, E: np.ndarray, md: Record, stages: np.ndarray, env: Record) -> None:
     k = md.stage
     md.burning, md.t_ign, md.seg = True, t, 0
     md.t_bo = t + stages[k].tburn
@@ -255,7 +255,7 @@ def _ignite(t: float, y: Array, E: np.ndarray, md: np.void, stages: np.ndarray, 
 
 
 @jit
-def _final_cutoff(t: float, y: Array, E: np.ndarray, md: np.void, env: np.void) -> None:
+def _final_cutoff(t: float, y: Array, E: np.ndarray, md: Record, env: Record) -> None:
     """Orbit check at the last stage's burnout; stop for --until burnout/orbit."""
     rx, ry, rz = env.r_site + y[1], y[2], y[3]
     vx, vy, vz = y[4], y[5], y[6]
@@ -274,8 +274,8 @@ def _final_cutoff(t: float, y: Array, E: np.ndarray, md: np.void, env: np.void) 
 
 
 @jit
-def _on_scheduled(kind: int, t: float, y: Array, E: np.ndarray, md: np.void, stages: np.ndarray,
-                  env: np.void) -> bool:
+def _on_scheduled(kind: int, t: float, y: Array, E: np.ndarray, md: Record, stages: np.ndarray,
+                  env: Record) -> bool:
     """Apply the known discontinuity ``kind`` due at t; True when the mode changed."""
     k = md.stage
     if kind == _BREAK:
@@ -307,7 +307,7 @@ def _on_scheduled(kind: int, t: float, y: Array, E: np.ndarray, md: np.void, sta
 
 
 @jit_inline
-def _next_scheduled(md: np.void, stages: np.ndarray, data: Array, t_max: float) -> tuple[float, int]:
+def _next_scheduled(md: Record, stages: np.ndarray, data: Array, t_max: float) -> tuple[float, int]:
     """(time, kind) of the next known discontinuity."""
     best, kind = t_max, _TMAX
     if md.burning:
@@ -325,7 +325,7 @@ def _next_scheduled(md: np.void, stages: np.ndarray, data: Array, t_max: float) 
 
 
 @jit_inline
-def _track(t: float, y: Array, aux: Array, S: np.void) -> None:
+def _track(t: float, y: Array, aux: Array, S: Record) -> None:
     """Update the maxima with the point (t, y) whose auxiliaries are ``aux``."""
     v = math.sqrt(y[4] * y[4] + y[5] * y[5] + y[6] * y[6])
     if v > S.max_speed:
@@ -388,7 +388,7 @@ def _push(RT: Array, RY: Array, RX: Array, RK: np.ndarray, nrec: int, t: float, 
 
 @jit
 def _locate_dense(tab: Tab, ev: int, g_lo: float, g_hi: float, t: float, h: float, x_hi: float, y: Array,
-                  F: Array, out: Array, env: np.void, stages: np.ndarray, md: np.void, data: Array) -> float:
+                  F: Array, out: Array, env: Record, stages: np.ndarray, md: Record, data: Array) -> float:
     """Fraction x in (0, x_hi] of the step just past the root of event ``ev`` on the interpolant."""
     lo, hi = 0.0, x_hi
     side = 0
@@ -416,7 +416,7 @@ def _locate_dense(tab: Tab, ev: int, g_lo: float, g_hi: float, t: float, h: floa
 
 @jit
 def _locate_restep(tab: Tab, ev: int, g_lo: float, g_hi: float, t: float, h: float, y: Array, K: Array,
-                   tmp: Array, env: np.void, stages: np.ndarray, md: np.void, data: Array,
+                   tmp: Array, env: Record, stages: np.ndarray, md: Record, data: Array,
                    aux: Array) -> tuple[float, int]:
     """Step size in (0, h] just past the root of event ``ev``, re-stepping from (t, y), and the
     number of steps taken."""
@@ -446,8 +446,8 @@ def _locate_restep(tab: Tab, ev: int, g_lo: float, g_hi: float, t: float, h: flo
 
 
 @jit
-def _apogee(t: float, y: Array, Kx: Array, E: np.ndarray, md: np.void, env: np.void, stages: np.ndarray,
-            data: Array, aux: Array, S: np.void, RT: Array, RY: Array, RX: Array, RK: np.ndarray, nrec: int,
+def _apogee(t: float, y: Array, Kx: Array, E: np.ndarray, md: Record, env: Record, stages: np.ndarray,
+            data: Array, aux: Array, S: Record, RT: Array, RY: Array, RX: Array, RK: np.ndarray, nrec: int,
             record: bool) -> tuple[Array, Array, Array, np.ndarray, int, bool]:
     """An apogee inside an adaptive step that leaves the dynamics as they are: its event, its
     maxima and (``record``) its point in the time series."""

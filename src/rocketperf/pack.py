@@ -28,7 +28,8 @@ from rocketperf.settings import Settings, Until
 V_LIMIT_MARGIN = 1000.0
 
 #: The fields of :data:`rocketperf.dynamics.ENV` as a named tuple of Python numbers.
-EnvValues = namedtuple("EnvValues", ENV.names)  # type: ignore[misc]
+_ENV_FIELDS: list[str] = list(ENV.names or ())
+EnvValues: Any = namedtuple("EnvValues", _ENV_FIELDS)  # type: ignore[misc]
 
 
 @dataclass(frozen=True, eq=False)

@@ -215,7 +215,7 @@ class Flight:
         raise AttributeError(name)
 
     def _track(self) -> dict[str, np.ndarray]:
-        d = self.__dict__["_derived"]
+        d: dict[str, np.ndarray] = self.__dict__["_derived"]
         if not d:
             f = self.frame
             r, v = self.position, self.velocity

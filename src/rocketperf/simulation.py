@@ -28,7 +28,8 @@ class FlightError(RuntimeError):
 
 def run_packed(pk: Packed) -> tuple[np.ndarray, ...]:
     """Call the compiled core on packed data; returns its raw records (for this module only)."""
-    return fly(pk.env, pk.tab, pk.stages, pk.data)  # type: ignore[no-any-return]
+    out: tuple[np.ndarray, ...] = fly(pk.env, pk.tab, pk.stages, pk.data)
+    return out
 
 
 def frame_of(site: Site, launch: Launch, planet: Planet, env: Any) -> Frame:
@@ -39,7 +40,7 @@ def frame_of(site: Site, launch: Launch, planet: Planet, env: Any) -> Frame:
                  east0=(env.ex0, env.ey0, env.ez0), omega=(om * env.kx, om * env.ky, om * env.kz))
 
 
-def _event(rec: tuple, env: Any, frame: Frame, name: str | None = None) -> Event:
+def _event(rec: tuple[Any, ...], env: Any, frame: Frame, name: str | None = None) -> Event:
     kind, stage, t, m, px, py, pz, vx, vy, vz, downrange = rec
     rx = env.r_site + px
     r = math.sqrt(rx * rx + py * py + pz * pz)
@@ -209,7 +210,7 @@ def _descending_ignitions(events: tuple[Event, ...], launch: Launch, vehicle: Ve
     """A warning for each upper stage that ignites while falling in a (non-vertical) gravity turn:
     its thrust then points along the velocity, towards the ground (issue 16).  A vertical flight
     thrusts straight up, ascending or descending (docs/model.md)."""
-    out = []
+    out: list[str] = []
     if launch.attitude != "turn":
         return out
     for e in events:

@@ -17,7 +17,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from rocketperf._jit import Array, jit, jit_inline
+from rocketperf._jit import Array, Record, jit, jit_inline
 from rocketperf.dynamics import rates_into
 from rocketperf.integrate.tableaux import Tableau
 
@@ -77,7 +77,7 @@ def get_tab(tab: Tableau) -> Tab:
 
 @jit_inline
 def stage_rates(t: float, y: Array, h: float, A: Array, c: Array, K: Array, tmp: Array, i0: int, i1: int,
-                env: np.void, stages: np.ndarray, md: np.void, data: Array, aux: Array) -> None:
+                env: Record, stages: np.ndarray, md: Record, data: Array, aux: Array) -> None:
     """Stages ``i0 .. i1 - 1`` of a step of size ``h`` from (t, y): ``K[i] = f(t + c_i h, y + h sum A_ij K_j)``.
 
     After stage ``S`` (``i1 = S + 1``) ``tmp`` holds ``y_new`` and ``aux`` the outputs there.
@@ -94,7 +94,7 @@ def stage_rates(t: float, y: Array, h: float, A: Array, c: Array, K: Array, tmp:
 
 @jit
 def stages_call(t: float, y: Array, h: float, A: Array, c: Array, K: Array, tmp: Array, i0: int, i1: int,
-                env: np.void, stages: np.ndarray, md: np.void, data: Array, aux: Array) -> None:
+                env: Record, stages: np.ndarray, md: Record, data: Array, aux: Array) -> None:
     """:func:`stage_rates` as a function call: one compiled copy for the places outside the inner
     loop (re-stepping to an event, the dense output's extra stages)."""
     stage_rates(t, y, h, A, c, K, tmp, i0, i1, env, stages, md, data, aux)
@@ -145,7 +145,7 @@ def step_factor(err: float, error_order: int, rejected: bool) -> float:
 
 @jit
 def dense_coefficients(tab: Tab, t: float, y: Array, y_new: Array, h: float, K: Array, tmp: Array, F: Array,
-                       env: np.void, stages: np.ndarray, md: np.void, data: Array, aux: Array) -> None:
+                       env: Record, stages: np.ndarray, md: Record, data: Array, aux: Array) -> None:
     """The coefficients ``F`` of the interpolant over the step (t, y) -> (t + h, y_new).
 
     DOP853 (SciPy's ``_dense_output_impl``): three more stages, then ``F[0] = dy``,

@@ -176,7 +176,7 @@ def heading(r: np.ndarray, v: np.ndarray, pole: tuple[float, float, float], east
     n = np.cross(u, e)
     ve, vn = np.einsum("ij,ij->i", v, e), np.einsum("ij,ij->i", v, n)
     speed = np.linalg.norm(v, axis=1)
-    out = np.mod(np.arctan2(ve, vn), 2.0 * math.pi)
+    out: np.ndarray = np.mod(np.arctan2(ve, vn), 2.0 * math.pi)
     vertical = np.hypot(ve, vn) <= 1e-9 * speed
     out[vertical | (speed == 0.0)] = azimuth % (2.0 * math.pi)
     return out
