@@ -22,13 +22,18 @@ if TYPE_CHECKING:  # the studies (scipy) are imported by the commands that run t
     from rocketperf.studies.kick import KickResult
     from rocketperf.studies.montecarlo import MonteCarlo
 
-__all__ = ["CSV_COLUMNS", "DISPLAY", "compare_table", "converge_table", "flight_csv", "handcalc_table",
+__all__ = ["CSV_COLUMNS", "CSV_SETS", "CSV_TRACK", "DISPLAY", "compare_table", "converge_table", "flight_csv", "handcalc_table",
            "human_report", "kick_report", "montecarlo_csv", "montecarlo_table"]
 
 #: CSV columns of ``fly --csv``: the fixed ones of issue 3, then the orbit ones of issue 5.
 CSV_COLUMNS = ("time_s", "mass_kg", "speed_m_s", "altitude_m", "flight_path_angle_deg",
                "downrange_m", "mach", "dynamic_pressure_pa", "thrust_n", "drag_n",
                "acceleration_m_s2", "stage", "radius_m", "inertial_speed_m_s")
+#: The columns ``--columns all`` adds: where the vehicle is and the air it flies in (issue 10).
+CSV_TRACK = ("crossrange_m", "east_m", "north_m", "latitude_deg", "longitude_deg", "heading_deg",
+             "air_speed_m_s", "wind_east_m_s", "wind_north_m_s")
+#: The column sets of ``fly --columns``.
+CSV_SETS: dict[str, tuple[str, ...]] = {"standard": CSV_COLUMNS, "all": CSV_COLUMNS + CSV_TRACK}
 
 
 def _unit(kind: str, name: str) -> tuple[str, float]:
@@ -114,17 +119,21 @@ def human_report(flight: Flight, cfg: RunConfig, units: str) -> str:
     return "\n".join([head, "", *_event_table(flight, show), "", *_maxima(flight, show)])
 
 
-def flight_csv(flight: Flight) -> str:
-    """The time series of ``flight`` as CSV text with :data:`CSV_COLUMNS`."""
-    columns = [flight.time, flight.mass, flight.speed, flight.altitude,
-               np.degrees(flight.flight_path_angle), flight.downrange, flight.mach,
-               flight.dynamic_pressure, flight.thrust, flight.drag, flight.acceleration,
-               flight.stage, flight.radius, flight.inertial_speed]
-    fmt = ["%.10g"] * len(CSV_COLUMNS)
-    fmt[CSV_COLUMNS.index("stage")] = "%d"
+def flight_csv(flight: Flight, columns: str = "standard") -> str:
+    """The time series of ``flight`` as CSV text with the columns of ``CSV_SETS[columns]``."""
+    names = CSV_SETS[columns]
+    data = [flight.time, flight.mass, flight.speed, flight.altitude,
+            np.degrees(flight.flight_path_angle), flight.downrange, flight.mach,
+            flight.dynamic_pressure, flight.thrust, flight.drag, flight.acceleration,
+            flight.stage, flight.radius, flight.inertial_speed]
+    if columns == "all":
+        data += [flight.crossrange, flight.east, flight.north, np.degrees(flight.latitude),
+                 np.degrees(flight.longitude), np.degrees(flight.heading), flight.air_speed,
+                 flight.wind_east, flight.wind_north]
+    fmt = ["%.10g"] * len(names)
+    fmt[names.index("stage")] = "%d"
     buf = io.StringIO()
-    np.savetxt(buf, np.column_stack(columns), fmt=fmt, delimiter=",",
-               header=",".join(CSV_COLUMNS), comments="")
+    np.savetxt(buf, np.column_stack(data), fmt=fmt, delimiter=",", header=",".join(names), comments="")
     return buf.getvalue()
 
 

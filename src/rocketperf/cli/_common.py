@@ -112,8 +112,10 @@ def simulation_parent() -> argparse.ArgumentParser:
     group.add_argument("--min-perigee", type=non_negative, metavar="M", dest="min_perigee",
                        help="[m] perigee above sea level to count as in orbit (default 100000)")
     group.add_argument("--max-step", type=positive, metavar="S", dest="max_step",
-                       help="[s] largest adaptive step (default: none; fly uses 0.1 s with "
-                            "--csv/--plot for a fine time series)")
+                       help="[s] largest adaptive step (default: none)")
+    group.add_argument("--output-step", type=positive, metavar="S", dest="output_step",
+                       help="[s] interval of the time series (CSV, plots) of the adaptive methods, read "
+                            "from their interpolant: it does not change the answer (default 0.05)")
     return parser
 
 

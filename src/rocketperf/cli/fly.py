@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
 from pathlib import Path
 
 from rocketperf.cli._common import (
@@ -20,16 +19,15 @@ from rocketperf.cli._common import (
     warn,
     write_atomic,
 )
-from rocketperf.report import DISPLAY, flight_csv, human_report
-
-#: [s] largest step of ``fly --csv/--plot`` unless --max-step is given: a time series fine
-#: enough to plot (the adaptive steps alone may be tens of seconds apart).
-OUTPUT_STEP = 0.1
+from rocketperf.report import CSV_SETS, DISPLAY, flight_csv, human_report
 
 
 def _arguments(parser: argparse.ArgumentParser) -> None:
     out = parser.add_argument_group("output")
     out.add_argument("--csv", type=Path, metavar="PATH", help="write the time series as CSV")
+    out.add_argument("--columns", choices=list(CSV_SETS), default="standard",
+                     help="CSV columns: standard (the 14 of docs/cli.md) or all (adds the 3-D track: "
+                          "crossrange, east, north, latitude, longitude, heading, air speed, wind)")
     out.add_argument("--units", choices=list(DISPLAY), default="si",
                      help="units of the readable summary (JSON and CSV are always SI)")
 
@@ -41,13 +39,11 @@ def run(args: argparse.Namespace) -> int:
     if args.plot is not None:
         check_output_dir(args.plot, "--plot")
     cfg = load_run(args)
-    if (args.csv is not None or args.plot is not None) and args.max_step is None:
-        cfg = dataclasses.replace(cfg, settings=dataclasses.replace(cfg.settings, max_step=OUTPUT_STEP))
     flight = fly_run(cfg)
     warn(flight.warnings)
     notes = []
     if args.csv is not None:
-        write_atomic(args.csv, flight_csv(flight))
+        write_atomic(args.csv, flight_csv(flight, args.columns))
         notes.append(f"time series written to {args.csv}")
     if args.plot is not None:
         from rocketperf.plots import plot_flight, plot_trajectory_curved  # matplotlib only now

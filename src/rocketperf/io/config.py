@@ -20,11 +20,14 @@ from rocketperf.constants import R_AIR
 from rocketperf.errors import InputError
 from rocketperf.io.dragfiles import read_drag
 from rocketperf.io.motors import MotorData, read_motor
+from rocketperf.io.profiles import program_from_rows, read_program, read_wind, wind_from_rows
 from rocketperf.io.schema import SECTIONS, STAGE_ONE_OF, TABLES, TOP_KEYS, check_keys, convert, suggestion
 from rocketperf.models.aero import Aero, ConstantCD, DragProfile
+from rocketperf.models.attitude import AttitudeProgram
 from rocketperf.models.propulsion import ConstantThrust, Propulsion, ThrustCurve, ThrustToWeight
 from rocketperf.models.site import Launch, Planet, Site
 from rocketperf.models.vehicle import Stage, Vehicle
+from rocketperf.models.wind import REFERENCES, Wind
 from rocketperf.settings import Settings
 
 __all__ = ["PRESETS_DIR", "RunConfig", "list_presets", "load_vehicle", "resolve_vehicle",
@@ -156,7 +159,42 @@ def _site(doc: Mapping[str, Any], src: _Source) -> Site:
             raise InputError(f"{src.at('site', 'pressure')}: must be > 0, got {pressure:g} Pa")
         temperature = values.get("temperature", _default(Site, "temperature"))
         values["density"] = pressure / (R_AIR * temperature)
-    return _model(Site, src.at("site"), SECTIONS["site"], **values)
+    return _model(Site, src.at("site"), SECTIONS["site"], wind=_wind(doc, src), **values)
+
+
+def _wind(doc: Mapping[str, Any], src: _Source) -> Wind | None:
+    """[wind]: a constant ``speed`` and ``direction``, an inline ``profile`` or a CSV ``file``."""
+    if "wind" not in doc:
+        return None
+    values = _values(_table(doc, "wind", src), "wind", src, "wind")
+    forms = [k for k in ("speed", "profile", "file") if k in values]
+    if len(forms) != 1:
+        raise InputError(f"{src.at('wind')}: give one of speed (with direction), profile or file, "
+                         f"got {', '.join(forms) or 'none'}")
+    above = str(values.get("above", "sea_level"))
+    if above not in REFERENCES:
+        raise InputError(f"{src.at('wind', 'above')}: choose one of {', '.join(REFERENCES)}, got {above!r}")
+    if "speed" in values:
+        extra = [k for k in ("columns", "above") if k in values]
+        if extra:
+            raise InputError(f"{src.at('wind', extra[0])}: only used with a profile or file")
+        if "direction" not in values:
+            raise InputError(f"{src.at('wind', 'direction')}: missing; a constant wind needs the direction "
+                             f"it blows from (degrees clockwise from north)")
+        return _model(Wind.constant, src.at("wind"), ("speed", "direction"), speed=values["speed"],
+                      direction=values["direction"])
+    if "direction" in values:
+        raise InputError(f"{src.at('wind', 'direction')}: only used with a constant speed")
+    if "profile" in values:
+        form = str(values.get("columns", "speed-direction"))
+        return wind_from_rows(values["profile"], form, above, src.at("wind", "profile"))
+    if "columns" in values:
+        raise InputError(f"{src.at('wind', 'columns')}: a file names its columns in its header")
+    where = src.at("wind", "file")
+    try:
+        return read_wind(_file(values, "file", src), above)
+    except InputError as err:
+        raise InputError(f"{where}: {err}") from err
 
 
 def _stage_tables(doc: Mapping[str, Any], src: _Source) -> list[dict[str, Any]]:
@@ -223,6 +261,20 @@ def _aero(values: Mapping[str, Any], src: _Source, section: str) -> Aero:
                   cd_power_on=table.cd_power_on, name=str(path))
 
 
+def _program(values: Mapping[str, Any], src: _Source, section: str) -> AttitudeProgram | None:
+    """``attitude_program``: rows [[time, elevation, azimuth], ...] or a CSV file of them."""
+    if "attitude_program" not in values:
+        return None
+    raw = values["attitude_program"]
+    where = src.at(section, "attitude_program")
+    if isinstance(raw, str):
+        try:
+            return read_program(src.path.parent / Path(raw).expanduser())
+        except InputError as err:
+            raise InputError(f"{where}: {err}") from err
+    return program_from_rows(raw, where)
+
+
 def _area(values: Mapping[str, Any], src: _Source, section: str) -> float:
     if "area" in values:
         return float(values["area"])
@@ -245,7 +297,8 @@ def _stage(index: int, table: Mapping[str, Any], src: _Source) -> Stage:
                              f"{', '.join(_REQUIRED_STAGE)}{hint}")
     parts = {"area": _area(values, src, section),
              "propulsion": _propulsion(values, motor, src, section),
-             "aero": _aero(values, src, section)}
+             "aero": _aero(values, src, section),
+             "attitude_program": _program(values, src, section)}
     direct = {k: values[k] for k in _STAGE_FIELDS if k in values}
     return _model(Stage, src.at(section), SECTIONS["stage"], **direct, **parts)
 

@@ -15,7 +15,7 @@ from rocketperf.errors import InputError
 from rocketperf.io.units import parse_number, parse_quantity
 from rocketperf.models._checks import finite
 
-__all__ = ["NUMBER", "PATH", "SECTIONS", "STAGE_ONE_OF", "TABLES", "TEXT", "TOP_KEYS",
+__all__ = ["INTEGER", "NUMBER", "PATH", "RAW", "SECTIONS", "STAGE_ONE_OF", "TABLES", "TEXT", "TOP_KEYS",
            "check_keys", "convert", "suggestion"]
 
 #: A string (a name, a model or method name).
@@ -24,6 +24,10 @@ TEXT = "text"
 PATH = "path"
 #: A dimensionless number (or a number in the unit the docs give, e.g. [rad/s]).
 NUMBER = "number"
+#: A whole number.
+INTEGER = "integer"
+#: A value read by its own reader (a table of rows, or a file name): passed through as given.
+RAW = "raw"
 
 #: Plain top-level keys.
 TOP_KEYS: dict[str, str] = {"name": TEXT, "description": TEXT}
@@ -32,18 +36,20 @@ TOP_KEYS: dict[str, str] = {"name": TEXT, "description": TEXT}
 SECTIONS: dict[str, dict[str, str]] = {
     "site": {"altitude": "length", "temperature": "temperature", "density": "density",
              "pressure": "pressure", "atmosphere": TEXT, "sea_level_density": "density",
-             "scale_height": "length", "latitude": "angle"},
+             "scale_height": "length", "latitude": "angle", "longitude": "angle"},
     "launch": {"elevation": "angle", "rail_length": "length", "turn_altitude": "length",
-               "pitchover": "angle", "azimuth": "angle"},
-    "planet": {"radius": "length", "g0": NUMBER, "gravity": TEXT, "rotation_rate": NUMBER},
+               "pitchover": "angle", "azimuth": "angle", "attitude": TEXT, "weathercock_rate": NUMBER},
+    "planet": {"radius": "length", "g0": NUMBER, "gravity": TEXT, "rotation_rate": NUMBER, "j2": NUMBER},
     "simulation": {"method": TEXT, "step": "time", "rtol": NUMBER, "atol": NUMBER,
                    "max_time": "time", "until": TEXT, "min_perigee": "length",
-                   "max_step": "time"},
+                   "max_step": "time", "output_step": "time", "max_points": INTEGER},
+    "wind": {"speed": "speed", "direction": "angle", "profile": RAW, "columns": TEXT, "file": PATH,
+             "above": TEXT},
     "stage": {"name": TEXT, "isp": "isp", "diameter": "length", "area": "area",
               "structure_mass": "mass", "propellant_mass": "mass", "payload_mass": "mass",
               "ignition_delay": "time", "motor": PATH, "motor_name": TEXT, "thrust": "force",
               "thrust_to_weight": NUMBER, "drag": PATH, "cd": NUMBER, "thrust_scale": NUMBER,
-              "burn_time_scale": NUMBER, "cd_scale": NUMBER},
+              "burn_time_scale": NUMBER, "cd_scale": NUMBER, "attitude_program": RAW},
 }
 
 #: Tables a file may hold: the sections above (``stage`` as ``[[stage]]``) and the
@@ -67,9 +73,20 @@ def _number(value: object, where: str) -> float:
     return finite(where, value, not_finite="{value!r} is not finite; expected a finite number")
 
 
+def _integer(value: object, where: str) -> int:
+    x = _number(value, where)
+    if x != int(x):
+        raise InputError(f"{where}: expected a whole number, got {value!r}")
+    return int(x)
+
+
+def _raw(value: object, where: str) -> object:
+    return value
+
+
 #: Converters of the non-quantity kinds; every other kind goes to parse_quantity.
 CONVERTERS: dict[str, Callable[[object, str], object]] = {
-    TEXT: _text, PATH: _text, NUMBER: _number}
+    TEXT: _text, PATH: _text, NUMBER: _number, INTEGER: _integer, RAW: _raw}
 
 
 def convert(value: object, kind: str, where: str) -> object:
