@@ -42,8 +42,9 @@ class Frame:
 class Event:
     """Something that happened at an instant.  Angles in radians here.
 
-    ``position`` (from the planet's centre) and ``velocity`` (relative to the ground) are the
-    pad-frame vectors of the state; ``frame`` says where that frame is.  The other quantities
+    ``position`` (from the planet's centre), ``offset`` (from the pad: the same vector less the
+    pad's, without the loss of digits of that difference) and ``velocity`` (relative to the
+    ground) are the pad-frame vectors of the state; ``frame`` says where that frame is.  The other quantities
     of the place (:attr:`crossrange`, :attr:`latitude`, ...) are computed from them.
     """
 
@@ -58,6 +59,7 @@ class Event:
     position: tuple[float, float, float] = (math.nan, math.nan, math.nan)
     velocity: tuple[float, float, float] = (math.nan, math.nan, math.nan)
     frame: Frame | None = field(default=None, repr=False, compare=False)
+    offset: tuple[float, float, float] = (math.nan, math.nan, math.nan)
 
     def as_dict(self) -> dict[str, Any]:
         """JSON form (flight-path angle in degrees): the thesis's state."""
@@ -169,8 +171,9 @@ class Flight:
     ``downrange`` (along the launch azimuth's great circle), ``mach``, ``dynamic_pressure``,
     ``thrust``, ``drag``, ``acceleration`` (d speed/dt), ``density``, ``air_speed``,
     ``wind_east``, ``wind_north``, ``stage`` (1 = bottom), ``radius`` (from the planet's centre),
-    ``inertial_speed`` (ground velocity plus the ground's own), ``position`` and ``velocity``
-    (N x 3, the pad frame: :class:`Frame`), and, computed when first read, ``crossrange``,
+    ``inertial_speed`` (ground velocity plus the ground's own), ``position`` (from the planet's
+    centre), ``offset`` (from the pad) and ``velocity`` (N x 3, the pad frame: :class:`Frame`),
+    and, computed when first read, ``crossrange``,
     ``east``, ``north``, ``latitude``, ``longitude`` and ``heading``.  The series are the
     integrator's interpolant every ``output_step`` seconds (doubled as often as needed to keep at
     most ``Settings.max_points``) plus the events, or the steps of a fixed-step method.
@@ -200,6 +203,7 @@ class Flight:
     counts: dict[str, int] = field(default_factory=dict)
     position: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     velocity: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    offset: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     frame: Frame | None = None
     output_step: float = math.nan
     status: str = "ok"

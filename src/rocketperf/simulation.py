@@ -50,7 +50,7 @@ def _event(rec: tuple[Any, ...], env: Any, frame: Frame, name: str | None = None
     # launch elevation is given, as the body still points there
     gamma = math.asin(max(-1.0, min(1.0, (vx * rx + vy * py + vz * pz) / (r * v)))) if v > V_HOLD else env.elev
     return Event(EVENT_NAMES[kind] if name is None else name, stage if stage > 0 else None, t, m, v, gamma,
-                 h, downrange, (rx, py, pz), (vx, vy, vz), frame)
+                 h, downrange, (rx, py, pz), (vx, vy, vz), frame, (px, py, pz))
 
 
 def cutoff_orbit(env: Any, frame: Frame, event: Event, t_liftoff: float = 0.0) -> Orbit:
@@ -202,7 +202,7 @@ def flight_of(pk: Packed, vehicle: Vehicle, site: Site, launch: Launch, planet: 
         final=final, planet={"radius": planet.radius, "g0": planet.g0, "mu": planet.mu},
         orbit=orbit, warnings=tuple(warnings),
         counts={"rhs_evaluations": int(st["rhs"]), "steps": int(st["steps"]), "rejected": int(st["rejected"])},
-        position=r, velocity=np.array(v), frame=frame, output_step=float(st["output_step"]),
+        position=r, velocity=np.array(v), offset=np.array(Y[:, 1:4]), frame=frame, output_step=float(st["output_step"]),
         status=Status(status).name.lower())
 
 

@@ -36,9 +36,9 @@ def _wind_enu(speed: float, direction: float) -> np.ndarray:
 
 
 def _position_enu(f) -> np.ndarray:
-    """The pad frame's (up, downrange, left) with the azimuth 90: (up, east, north)."""
-    p = f.position.copy()
-    p[:, 0] -= f.frame.r_site
+    """Offsets from the pad: the pad frame's (up, downrange, left) with the azimuth 90 is
+    (up, east, north)."""
+    p = f.offset
     return np.column_stack([p[:, 1], p[:, 2], p[:, 0]])
 
 
