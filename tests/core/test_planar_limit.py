@@ -125,7 +125,7 @@ class Thesis2D:
             t_end = t_ign + min(self.curve_end(k), 1e5)
             burning = True
             while burning:  # the burn: held first, then turning; ends at exhaustion or curve end
-                def gone(t_, y_):
+                def gone(t_, y_, prop_end=prop_end):
                     return y_[0] - prop_end
                 gone.terminal, gone.direction = True, -1
 

@@ -16,7 +16,18 @@ import numpy as np
 import pytest
 from support import stage
 
-from rocketperf import ConstantCD, ConstantThrust, InFlight, Launch, Planet, Settings, Site, Stage, Vehicle, simulate
+from rocketperf import (
+    ConstantCD,
+    ConstantThrust,
+    InFlight,
+    Launch,
+    Planet,
+    Settings,
+    Site,
+    Stage,
+    Vehicle,
+    simulate,
+)
 from rocketperf.models.wind import Wind, components
 
 FLAT = 1e12  # [m] planet radius: flat over a few km, to 1e-9

@@ -1,0 +1,55 @@
+"""Issue 16: Ctrl-C during a long compiled flight ends ``fly`` within a second, cleanly.
+
+``python -m rocketperf fly`` of a run of 10^8 fixed steps (minutes); once the process is busy in
+the flight (it has used 4 s of CPU: the imports, the parser and the load of the compiled core
+take about 1.2 s), it gets SIGINT as a terminal's Ctrl-C sends it.  (A SIGINT during the imports
+is the command line's own business, issue 16's CLI part: it is not what this test is about.)  It must exit with status 130 and the one line
+``rocketperf: interrupted`` within 2 s, without a traceback and without writing the CSV.
+"""
+from __future__ import annotations
+
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="POSIX signals")
+
+
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a process (Linux /proc; elsewhere the wall time since start)."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except OSError:
+        return math.inf
+
+
+def test_ctrl_c_during_a_long_flight(tmp_path):
+    out = tmp_path / "f.csv"
+    cmd = [sys.executable, "-m", "rocketperf", "fly", "rrc-2018", "--method", "rk4", "--step", "1e-6",
+           "--max-time", "1e6", "--csv", str(out)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        t0 = time.monotonic()
+        while _cpu_seconds(proc.pid) < 4.0 and proc.poll() is None and time.monotonic() - t0 < 300:
+            time.sleep(0.05)
+        if _cpu_seconds(proc.pid) == math.inf:
+            time.sleep(10.0)
+        assert proc.poll() is None, proc.communicate()
+        sent = time.monotonic()
+        proc.send_signal(signal.SIGINT)
+        stdout, stderr = proc.communicate(timeout=30)
+        waited = time.monotonic() - sent
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 130, stderr
+    assert stderr.strip().splitlines()[-1] == "rocketperf: interrupted" and "Traceback" not in stderr
+    assert waited < 2.0
+    assert not out.exists() and stdout == ""
