@@ -74,6 +74,7 @@ ENV = np.dtype([
     ("wx", np.float64), ("wy", np.float64), ("wz", np.float64),  # rotation vector [rad/s]
     ("kx", np.float64), ("ky", np.float64), ("kz", np.float64),  # the planet's axis (unit)
     ("ex0", np.float64), ("ey0", np.float64), ("ez0", np.float64),  # local east at the pad
+    ("pmx", np.float64), ("pmy", np.float64), ("pmz", np.float64),  # the prime meridian's direction
     # the launch
     ("elev", np.float64), ("rail_h", np.float64),  # rail elevation; altitude of the rail's end
     ("turn_alt", np.float64), ("kick", np.float64), ("azimuth", np.float64),
@@ -113,7 +114,6 @@ class Rates(NamedTuple):
     dynamic_pressure: float
     thrust: float
     drag: float
-    acceleration: float
     density: float
     air_speed: float
     wind_east: float
@@ -216,7 +216,6 @@ def rates(t: float, m: float, px: float, py: float, pz: float, vx: float, vy: fl
     k0, k1, k2 = 0.0, 0.0, 0.0
     if phase == PAD:
         dvx, dvy, dvz = 0.0, 0.0, 0.0
-        acc = 0.0
     elif phase == RAIL:
         # held: the velocity keeps its angle to the local horizontal, in the launch plane
         hx, hy = -uy, ux  # the horizontal of the launch plane, downrange
@@ -229,17 +228,17 @@ def rates(t: float, m: float, px: float, py: float, pz: float, vx: float, vy: fl
         dvx = at * dx + cn * (se * hx - ce * ux)
         dvy = at * dy + cn * (se * hy - ce * uy)
         dvz = 0.0
-        acc = at
     else:
         bx, by, bz = md.body_x, md.body_y, md.body_z
         if mode == TURN:
             if va > V_HOLD:
                 rad = ax * ux + ay * uy + az * uz
                 hx, hy, hz = ax - rad * ux, ay - rad * uy, az - rad * uz
-                if math.sqrt(hx * hx + hy * hy + hz * hz) <= VERTICAL * va:
+                if hx * hx + hy * hy + hz * hz <= (VERTICAL * va) ** 2:
                     bx, by, bz = ux, uy, uz
                 else:
-                    bx, by, bz = ax / va, ay / va, az / va
+                    iva = 1.0 / va
+                    bx, by, bz = ax * iva, ay * iva, az * iva
         elif mode == WEATHERCOCK:
             bn = math.sqrt(b0 * b0 + b1 * b1 + b2 * b2)
             bx, by, bz = b0 / bn, b1 / bn, b2 / bn
@@ -262,8 +261,9 @@ def rates(t: float, m: float, px: float, py: float, pz: float, vx: float, vy: fl
             bx = ce * (sa * ex + ca * nx) + se * ux
             by = ce * (sa * ey + ca * ny) + se * uy
             bz = ce * (sa * ez + ca * nz) + se * uz
-        dmv = D / (m * va) if va > 0.0 else 0.0
-        Tm = T / m
+        im = 1.0 / m
+        dmv = D * im / va if va > 0.0 else 0.0
+        Tm = T * im
         dvx = Tm * bx - dmv * ax + fx
         dvy = Tm * by - dmv * ay + fy
         dvz = Tm * bz - dmv * az + fz
@@ -277,27 +277,35 @@ def rates(t: float, m: float, px: float, py: float, pz: float, vx: float, vy: fl
                 k0 -= env.wy * b2 - env.wz * b1
                 k1 -= env.wz * b0 - env.wx * b2
                 k2 -= env.wx * b1 - env.wy * b0
-        v = math.sqrt(vx * vx + vy * vy + vz * vz)
-        acc = (dvx * vx + dvy * vy + dvz * vz) / v if v > 0.0 else 0.0
     if phase != PAD:
-        return Rates(dm, vx, vy, vz, dvx, dvy, dvz, k0, k1, k2, mach, q, T, D, acc, rho, va, we, wn)
-    return Rates(dm, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, mach, q, T, D, 0.0, rho, va, we, wn)
+        return Rates(dm, vx, vy, vz, dvx, dvy, dvz, k0, k1, k2, mach, q, T, D, rho, va, we, wn)
+    return Rates(dm, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, mach, q, T, D, rho, va, we, wn)
+
+
+@jit_inline
+def rates_row(t: float, y: Array, K: Array, row: int, env: Record, stages: np.ndarray, md: Record,
+              data: Array) -> Rates:
+    """:func:`rates` at (t, y), the derivative written into ``K[row]``; returns all of it."""
+    if y.shape[0] > N_STATE:
+        d = rates(t, y[0], y[1], y[2], y[3], y[4], y[5], y[6], y[7], y[8], y[9], env, stages[md.stage], md, data)
+        K[row, 7], K[row, 8], K[row, 9] = d.bx, d.by, d.bz
+    else:
+        d = rates(t, y[0], y[1], y[2], y[3], y[4], y[5], y[6], 0.0, 0.0, 0.0, env, stages[md.stage], md, data)
+    K[row, 0], K[row, 1], K[row, 2], K[row, 3] = d.m, d.px, d.py, d.pz
+    K[row, 4], K[row, 5], K[row, 6] = d.vx, d.vy, d.vz
+    return d
 
 
 @jit_inline
 def rates_into(t: float, y: Array, K: Array, row: int, env: Record, stages: np.ndarray, md: Record,
                data: Array, aux: Array) -> None:
-    """:func:`rates` at (t, y): the derivative into ``K[row]``, the auxiliary outputs into ``aux``."""
-    if y.shape[0] > N_STATE:
-        d = rates(t, y[0], y[1], y[2], y[3], y[4], y[5], y[6], y[7], y[8], y[9], env, stages[md.stage], md, data)
-    else:
-        d = rates(t, y[0], y[1], y[2], y[3], y[4], y[5], y[6], 0.0, 0.0, 0.0, env, stages[md.stage], md, data)
-    K[row, 0], K[row, 1], K[row, 2], K[row, 3] = d.m, d.px, d.py, d.pz
-    K[row, 4], K[row, 5], K[row, 6] = d.vx, d.vy, d.vz
-    if y.shape[0] > N_STATE:
-        K[row, 7], K[row, 8], K[row, 9] = d.bx, d.by, d.bz
+    """:func:`rates_row`, and the auxiliary outputs into ``aux`` (the acceleration along the
+    path, d|v|/dt = dv/dt . v / |v|, 0 at rest)."""
+    d = rates_row(t, y, K, row, env, stages, md, data)
+    v = math.sqrt(y[4] * y[4] + y[5] * y[5] + y[6] * y[6])
     aux[A_MACH], aux[A_Q], aux[A_THRUST], aux[A_DRAG] = d.mach, d.dynamic_pressure, d.thrust, d.drag
-    aux[A_ACC], aux[A_RHO], aux[A_AIR] = d.acceleration, d.density, d.air_speed
+    aux[A_ACC] = (d.vx * y[4] + d.vy * y[5] + d.vz * y[6]) / v if v > 0.0 else 0.0
+    aux[A_RHO], aux[A_AIR] = d.density, d.air_speed
     aux[A_WE], aux[A_WN] = d.wind_east, d.wind_north
 
 

@@ -34,6 +34,7 @@ from rocketperf.dynamics import (
     N_STATE,
     PAD,
     RAIL,
+    V_HOLD,
     held_direction,
     rates_into,
     thrust,
@@ -51,7 +52,7 @@ from rocketperf.integrate.stepper import (
 )
 from rocketperf.models.frame import altitude
 from rocketperf.models.gravity import gravity_vector
-from rocketperf.models.orbit import elements_3d
+from rocketperf.models.orbit import cutoff_elements
 from rocketperf.settings import Until
 
 
@@ -87,18 +88,25 @@ LIFTOFF, RAIL_EXIT, TURN, BURNOUT, SEPARATION, IGNITION, APOGEE, IMPACT, MAX_TIM
 OK, NO_LIFTOFF, STEP_LIMIT, STEP_UNDERFLOW, INTERRUPTED, DIVERGED = (int(s) for s in Status)
 UNTIL_APOGEE, UNTIL_BURNOUT, UNTIL_ORBIT = int(Until.APOGEE), int(Until.BURNOUT), int(Until.ORBIT)
 
-#: One event (and the final state): kind, stage (1-based, 0 = none), time, mass, position
-#: relative to the pad, ground velocity (pad frame), and the downrange unwrapped over turns.
-EVENT = np.dtype([("kind", np.int64), ("stage", np.int64), ("time", np.float64), ("mass", np.float64),
+#: One event (and the final state), every field a float (read back as one block): kind, stage
+#: (1-based, 0 = none), time, mass, the thesis's
+#: speed, flight-path angle and altitude (above the site), the downrange unwrapped over turns,
+#: and the position relative to the pad and the ground velocity (pad frame).
+EVENT = np.dtype([("kind", np.float64), ("stage", np.float64), ("time", np.float64), ("mass", np.float64),
+                  ("speed", np.float64), ("gamma", np.float64), ("altitude", np.float64), ("downrange", np.float64),
                   ("px", np.float64), ("py", np.float64), ("pz", np.float64),
-                  ("vx", np.float64), ("vy", np.float64), ("vz", np.float64), ("downrange", np.float64)])
-#: Maxima over the integration points, and the run's counts and status.
+                  ("vx", np.float64), ("vy", np.float64), ("vz", np.float64)])
+#: Maxima over the integration points, and the run's counts and status (floats, as EVENT).
 STATS = np.dtype([("max_speed_time", np.float64), ("max_speed", np.float64),
                   ("max_mach_time", np.float64), ("max_mach", np.float64),
                   ("max_q_time", np.float64), ("max_q", np.float64),
                   ("max_acc_time", np.float64), ("max_acc", np.float64),
-                  ("rhs", np.int64), ("steps", np.int64), ("rejected", np.int64), ("status", np.int64),
-                  ("events", np.int64), ("output_step", np.float64)])
+                  ("rhs", np.float64), ("steps", np.float64), ("rejected", np.float64), ("status", np.float64),
+                  ("events", np.float64), ("output_step", np.float64),
+                  # the orbit at final cutoff (cut = 1 when there was one): models.orbit.CutoffOrbit
+                  ("cut", np.float64), ("sma", np.float64), ("ecc", np.float64), ("energy", np.float64),
+                  ("r_perigee", np.float64), ("r_apogee", np.float64), ("period", np.float64),
+                  ("inclination", np.float64), ("raan", np.float64), ("argp", np.float64)])
 #: Columns of a recorded point beyond the state: the auxiliaries, then the unwrapped downrange.
 X_DOWNRANGE = N_AUX
 N_X = N_AUX + 1
@@ -162,13 +170,28 @@ def _active(ev: int, md: Record) -> bool:
 
 
 @jit
+def _fill_event(e: Record, kind: int, stage: int, t: float, y: Array, env: Record, md: Record) -> None:
+    """One :data:`EVENT` record of the state (t, y).  A speed below V_HOLD has no direction (the
+    apogee of a vertical flight, a stall): its flight-path angle is the launch elevation."""
+    e.kind, e.stage, e.time, e.mass = kind, stage, t, y[0]
+    rx, ry, rz = env.r_site + y[1], y[2], y[3]
+    v = math.sqrt(y[4] * y[4] + y[5] * y[5] + y[6] * y[6])
+    e.speed = v
+    if v > V_HOLD:
+        sg = (y[4] * rx + y[5] * ry + y[6] * rz) / (math.sqrt(rx * rx + ry * ry + rz * rz) * v)
+        e.gamma = math.asin(min(1.0, max(-1.0, sg)))
+    else:
+        e.gamma = env.elev
+    e.altitude = altitude(y[1], y[2], y[3], env.r_site)
+    e.downrange = _unwrap(y, env, md)
+    e.px, e.py, e.pz, e.vx, e.vy, e.vz = y[1], y[2], y[3], y[4], y[5], y[6]
+
+
+@jit
 def _record_event(E: np.ndarray, md: Record, kind: int, stage: int, t: float, y: Array, env: Record) -> None:
     n = md.nev
     if n < E.shape[0]:
-        e = E[n]
-        e.kind, e.stage, e.time, e.mass = kind, stage, t, y[0]
-        e.px, e.py, e.pz, e.vx, e.vy, e.vz = y[1], y[2], y[3], y[4], y[5], y[6]
-        e.downrange = _unwrap(y, env, md)
+        _fill_event(E[n], kind, stage, t, y, env, md)
     md.nev = n + 1
 
 
@@ -255,15 +278,14 @@ def _ignite(t: float, y: Array, E: np.ndarray, md: Record, stages: np.ndarray, e
 
 
 @jit
-def _final_cutoff(t: float, y: Array, E: np.ndarray, md: Record, env: Record) -> None:
-    """Orbit check at the last stage's burnout; stop for --until burnout/orbit."""
-    rx, ry, rz = env.r_site + y[1], y[2], y[3]
-    vx, vy, vz = y[4], y[5], y[6]
-    if env.spin:  # inertial velocity: the ground's own added
-        vx += env.wy * rz - env.wz * ry
-        vy += env.wz * rx - env.wx * rz
-        vz += env.wx * ry - env.wy * rx
-    el = elements_3d(rx, ry, rz, vx, vy, vz, env.mu)
+def _final_cutoff(t: float, y: Array, E: np.ndarray, md: Record, env: Record, S: Record) -> None:
+    """Orbit check at the last stage's burnout (its elements kept in ``S``); stop for
+    --until burnout/orbit."""
+    el = cutoff_elements(env.r_site + y[1], y[2], y[3], y[4], y[5], y[6], env.mu, env.wx, env.wy, env.wz,
+                         env.kx, env.ky, env.kz, env.pmx, env.pmy, env.pmz, t - md.t_liftoff)
+    S.cut, S.sma, S.ecc, S.energy, S.r_perigee, S.r_apogee = 1.0, el.semi_major_axis, el.eccentricity, \
+        el.energy, el.r_perigee, el.r_apogee
+    S.period, S.inclination, S.raan, S.argp = el.period, el.inclination, el.raan, el.argument_of_perigee
     if el.eccentricity < 1.0 and el.r_perigee - env.radius > env.min_perigee:
         md.in_orbit = True
         _record_event(E, md, ORBIT, md.stage + 1, t, y, env)
@@ -275,7 +297,7 @@ def _final_cutoff(t: float, y: Array, E: np.ndarray, md: Record, env: Record) ->
 
 @jit
 def _on_scheduled(kind: int, t: float, y: Array, E: np.ndarray, md: Record, stages: np.ndarray,
-                  env: Record) -> bool:
+                  env: Record, S: Record) -> bool:
     """Apply the known discontinuity ``kind`` due at t; True when the mode changed."""
     k = md.stage
     if kind == _BREAK:
@@ -297,7 +319,7 @@ def _on_scheduled(kind: int, t: float, y: Array, E: np.ndarray, md: Record, stag
             if stages[k + 1].delay <= 0.0:
                 _ignite(t, y, E, md, stages, env)
         else:
-            _final_cutoff(t, y, E, md, env)
+            _final_cutoff(t, y, E, md, env, S)
     elif kind == _IGNITE:
         _ignite(t, y, E, md, stages, env)
     else:
@@ -499,6 +521,7 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
     t_out = 0.0  # next output time of the adaptive methods
     stride, since = 1, 0  # fixed-step methods: record every stride-th step
 
+    n_rhs, n_steps, n_rej = 0, 0, 0
     t, h = 0.0, env.h0
     y[0] = stages[0].m0
     md.phase, md.stage = PAD, 0
@@ -530,7 +553,7 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
         if changed:
             _zero_length_phases(t, y, E, md, env, stages, data)
             rates_into(t, y, K, 0, env, stages, md, data, aux)
-            S.rhs += 1
+            n_rhs += 1
             changed = False
             _track(t, y, aux, S)
             if record:
@@ -541,10 +564,10 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
                     stride *= 2
         if md.stop:
             break
-        if S.steps >= env.max_steps:
+        if n_steps >= env.max_steps:
             md.status = STEP_LIMIT
             break
-        if env.check_signals != 0 and S.steps % CHECK_EVERY == 0 and S.steps > 0:
+        if env.check_signals != 0 and n_steps % CHECK_EVERY == 0 and n_steps > 0:
             if call_int(env.check_signals) != 0:
                 call_void(env.clear_error)
                 md.status = INTERRUPTED
@@ -560,7 +583,7 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
             hs = min(h, t_s - t)
             hit = hs >= t_s - t
             stage_rates(t, y, hs, A, c, K, tmp, 1, s + 1, env, stages, md, data, aux)
-            S.rhs += s
+            n_rhs += s
             if not adaptive:
                 break
             err = error_norm(K, hs, tab.e, tab.e3, y, tmp, rtol, atol)
@@ -570,14 +593,14 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
                 break
             h = hs * step_factor(err, tab.error_order, True)
             rejected = True
-            S.rejected += 1
+            n_rej += 1
             if h < 1e-12 * max(1.0, t):
                 underflow = True
                 break
         if underflow:
             md.status = STEP_UNDERFLOW
             break
-        S.steps += 1
+        n_steps += 1
         y_new[:] = tmp
         aux_end[:] = aux
         # a state the propulsion cannot give: the integration diverged
@@ -678,13 +701,11 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
                 dt_out *= 2.0
                 stride *= 2
         if hit:
-            changed = _on_scheduled(kind_s, t, y, E, md, stages, env)
-    f = FIN[0]
-    f.kind, f.stage, f.time, f.mass = -1, md.stage + 1, t, y[0]
-    f.px, f.py, f.pz, f.vx, f.vy, f.vz = y[1], y[2], y[3], y[4], y[5], y[6]
-    f.downrange = _unwrap(y, env, md)
+            changed = _on_scheduled(kind_s, t, y, E, md, stages, env, S)
+    _fill_event(FIN[0], -1, md.stage + 1, t, y, env, md)
     S.status = md.status
     S.events = md.nev
+    S.rhs, S.steps, S.rejected = n_rhs, n_steps, n_rej
     S.output_step = dt_out
     nev = min(md.nev, E.shape[0])
     return RT[:nrec], RY[:nrec], RX[:nrec], RK[:nrec], E[:nev], FIN, Srec

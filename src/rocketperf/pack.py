@@ -2,21 +2,20 @@
 from __future__ import annotations
 
 import math
+import struct
 import threading
-from collections import namedtuple
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
+from numba.core import config as numba_config
 
 from rocketperf._jit import CHECK_SIGNALS, CLEAR_ERROR
 from rocketperf.dynamics import ENV, N_STATE, N_STATE_BODY, STAGE
 from rocketperf.integrate.stepper import Tab, get_tab
 from rocketperf.integrate.tableaux import get_method
-from rocketperf.models._tables import uniform_step
 from rocketperf.models.atmosphere import ATMOSPHERES, thesis_layers
 from rocketperf.models.attitude import ATTITUDES, WEATHERCOCK
-from rocketperf.models.frame import pad_axes
+from rocketperf.models.frame import Frame, pad_axes, prime_meridian
 from rocketperf.models.gravity import GRAVITY_MODELS
 from rocketperf.models.site import InFlight, Launch, Planet, Site
 from rocketperf.models.vehicle import Stage, Vehicle, stage_drag, stage_thrust
@@ -29,15 +28,32 @@ V_LIMIT_MARGIN = 1000.0
 
 #: The fields of :data:`rocketperf.dynamics.ENV` as a named tuple of Python numbers.
 _ENV_FIELDS: list[str] = list(ENV.names or ())
-EnvValues: Any = namedtuple("EnvValues", _ENV_FIELDS)  # type: ignore[misc]
+#: The record's bytes as ``struct`` packs them (the dtype is packed, without padding): an ENV
+#: record from 70 numbers in 2 us, where numpy's conversion of a tuple takes 10 times longer.
+_ENV_STRUCT = struct.Struct("=" + "".join({"f": "d", "i": "q", "b": "?"}[ENV[n].kind] for n in _ENV_FIELDS))
+assert _ENV_STRUCT.size == ENV.itemsize
 
 
-@dataclass(frozen=True, eq=False)
-class Packed:
+class PackInfo(NamedTuple):
+    """The few numbers of :data:`rocketperf.dynamics.ENV` that Python reads back (SI, radians)."""
+
+    radius: float
+    mu: float
+    r_site: float
+    elev: float
+    v_limit: float
+    min_perigee: float
+    pmx: float
+    pmy: float
+    pmz: float
+
+
+class Packed(NamedTuple):
     """What the core takes for one run, and the warnings found while building it."""
 
     env: np.ndarray  # one record of dynamics.ENV (for the core)
-    values: Any  # the same as an EnvValues named tuple of Python numbers (for Python)
+    frame: Frame  # where the pad frame is
+    values: PackInfo  # what Python reads back of env
     tab: Tab
     stages: np.ndarray  # records of dynamics.STAGE
     data: np.ndarray  # every table of the run, flat
@@ -69,14 +85,14 @@ class _Tables:
         return np.concatenate(self.parts) if self.parts else np.zeros(1)
 
 
-def _stage_row(i: int, st: Stage, m_ign: float, g0: float, row: np.void, tables: _Tables,
-               warn: list[str]) -> float:
-    """Fill stage ``i``'s record; returns the stage's ideal speed change [m/s]."""
-    row["isp"], row["area"], row["m0"], row["delay"] = st.isp, st.area, m_ign, st.ignition_delay
+def _stage_row(i: int, st: Stage, m_ign: float, g0: float, tables: _Tables,
+               warn: list[str]) -> tuple[tuple[float | int, ...], float]:
+    """Stage ``i``'s record (the fields of :data:`STAGE`, in order) and its ideal speed change [m/s]."""
     th = stage_thrust(st, m_ign, g0)
-    row["tburn"] = th.burn_time
+    cv0 = cvn = dr0 = drn = ap0 = apn = 0
+    thrust = cd = drstep = 0.0
     if th.times is not None and th.forces is not None:  # a thrust curve
-        row["cv0"], row["cvn"] = tables.add(th.times, th.forces), len(th.times)
+        cv0, cvn = tables.add(th.times, th.forces), len(th.times)
         burnt = th.curve_propellant
         if abs(burnt - st.propellant_mass) > 0.01 * st.propellant_mass:
             ends = "the propellant runs out first" if burnt > st.propellant_mass else "the curve ends first"
@@ -84,19 +100,19 @@ def _stage_row(i: int, st: Stage, m_ign: float, g0: float, row: np.void, tables:
                         f"but propellant_mass is {st.propellant_mass:.4g} kg; {ends} "
                         f"(burnout at {th.burn_time:.4g} s)")
     else:
-        row["thrust"] = th.thrust
+        thrust = th.thrust
     dr = stage_drag(st)
     if dr.mach is None:  # a constant CD
-        row["cd"] = dr.cd_off
+        cd = float(dr.cd_off)
     else:
-        row["dr0"] = tables.add(dr.mach, np.asarray(dr.cd_off), np.asarray(dr.cd_on))
-        row["drn"], row["drstep"] = len(dr.mach), uniform_step(dr.mach)
+        dr0, drn, drstep = tables.add(dr.mach, np.asarray(dr.cd_off), np.asarray(dr.cd_on)), len(dr.mach), dr.mach_step
     prog = st.attitude_program
     if prog is not None:
-        row["ap0"] = tables.add(prog.time, np.radians(prog.elevation), np.radians(prog.azimuth))
-        row["apn"] = len(prog.time)
+        ap0, apn = tables.add(prog.time, np.radians(prog.elevation), np.radians(prog.azimuth)), len(prog.time)
     burnt_mass = min(th.burnt, st.propellant_mass)
-    return st.isp * g0 * math.log(m_ign / (m_ign - burnt_mass)) if burnt_mass > 0 else 0.0
+    dv = st.isp * g0 * math.log(m_ign / (m_ign - burnt_mass)) if burnt_mass > 0 else 0.0
+    row = (st.isp, st.area, m_ign, thrust, th.burn_time, st.ignition_delay, cd, cv0, cvn, dr0, drn, drstep, ap0, apn)
+    return row, dv
 
 
 def start_state(start: InFlight, r_site: float, latitude: float, azimuth: float) -> tuple[float, ...]:
@@ -132,15 +148,18 @@ def pack(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings:
     warn: list[str] = []
     g0 = planet.g0
     masses = vehicle.ignition_masses()
-    stages = np.zeros(len(vehicle.stages), STAGE)
     tables = _Tables()
     dv = 0.0
+    rows = []
     for i, (st, m_ign) in enumerate(zip(vehicle.stages, masses, strict=True)):
-        dv += _stage_row(i, st, m_ign, g0, stages[i], tables, warn)
+        row, dv_i = _stage_row(i, st, m_ign, g0, tables, warn)
+        rows.append(row)
+        dv += dv_i
+    stages = np.array(rows, dtype=STAGE)
     wind = site.wind
     if wind is not None:
         wz = wind.sea_level_altitudes(site.altitude)
-        wind0, wind_n, wind_step, w_max = tables.add(wz, wind.east, wind.north), len(wz), uniform_step(wz), wind.max_speed
+        wind0, wind_n, wind_step, w_max = tables.add(wz, wind.east, wind.north), len(wz), wind.step, wind.max_speed
     else:
         wind0, wind_n, wind_step, w_max = 0, 0, 0.0, 0.0
     lat, az, el = math.radians(site.latitude), math.radians(launch.azimuth), math.radians(launch.elevation)
@@ -167,6 +186,7 @@ def pack(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings:
     e["wx"], e["wy"], e["wz"] = omega * axes.pole[0], omega * axes.pole[1], omega * axes.pole[2]
     e["kx"], e["ky"], e["kz"] = axes.pole
     e["ex0"], e["ey0"], e["ez0"] = axes.east
+    e["pmx"], e["pmy"], e["pmz"] = prime_meridian(lat, math.radians(site.longitude), az)
     e["elev"], e["rail_h"], e["turn_alt"] = el, launch.rail_length * math.sin(el), launch.turn_altitude
     e["kick"], e["azimuth"], e["attitude"], e["weathercock"] = math.radians(launch.pitchover), az, attitude, \
         launch.weathercock_rate
@@ -185,6 +205,12 @@ def pack(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings:
     e["orbit_rtol"], e["orbit_atol"], e["max_steps"] = settings.orbit_rtol, settings.orbit_atol, settings.max_steps
     e["record"], e["output_step"], e["max_points"] = settings.record, settings.output_step, settings.max_points
     e["check_signals"], e["clear_error"] = (CHECK_SIGNALS, CLEAR_ERROR) if in_main else (0, 0)
-    values = EnvValues(**e)
-    env = np.array([values], dtype=ENV).view(np.recarray)
-    return Packed(env=env, values=values, tab=tab, stages=stages.view(np.recarray), data=tables.array(), warnings=tuple(warn), delta_v=dv)
+    env = np.frombuffer(bytearray(_ENV_STRUCT.pack(*map(e.__getitem__, _ENV_FIELDS))), dtype=ENV)
+    values = PackInfo(planet.radius, e["mu"], r_site, el, e["v_limit"], settings.min_perigee, e["pmx"], e["pmy"],
+                      e["pmz"])
+    if getattr(numba_config, "DISABLE_JIT", False):  # plain Python reads the records' fields as attributes
+        env, stages = env.view(np.recarray), stages.view(np.recarray)
+    frame = Frame(latitude=lat, longitude=math.radians(site.longitude), azimuth=az, r_site=r_site, pole=axes.pole,
+                  east0=axes.east, omega=(e["wx"], e["wy"], e["wz"]))
+    return Packed(env=env, frame=frame, values=values, tab=tab, stages=stages, data=tables.array(),
+                  warnings=tuple(warn), delta_v=dv)

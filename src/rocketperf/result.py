@@ -9,33 +9,14 @@ import numpy as np
 
 from rocketperf._json import json_ready
 from rocketperf.dynamics import AUX_NAMES
+from rocketperf.flight import EVENT_NAMES
 from rocketperf.models import frame as fr
+from rocketperf.models.frame import Frame
 
 #: Columns of a state, in order (the thesis's state, derived from the 3-D one).
 STATE = ("mass", "speed", "flight_path_angle", "altitude", "downrange")
 #: Series computed on demand from the positions and velocities (see :class:`Flight`).
 TRACK = ("crossrange", "east", "north", "latitude", "longitude", "heading")
-
-
-@dataclass(frozen=True)
-class Frame:
-    """Where the pad frame is (docs/model.md): the site and launch direction, the planet's turn.
-
-    Angles [rad]; ``pole``, ``east0`` and ``omega`` in pad-frame components.
-    """
-
-    latitude: float
-    longitude: float
-    azimuth: float
-    r_site: float
-    pole: tuple[float, float, float]
-    east0: tuple[float, float, float]
-    omega: tuple[float, float, float]
-
-    def inertial_velocity(self, r: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """Ground velocity plus the ground's own, ``v + omega x r`` (rows of vectors)."""
-        out: np.ndarray = np.asarray(v) + np.cross(np.asarray(self.omega), np.asarray(r))
-        return out
 
 
 @dataclass(frozen=True)
@@ -64,6 +45,19 @@ class Event:
     def as_dict(self) -> dict[str, Any]:
         """JSON form (flight-path angle in degrees): the thesis's state."""
         return {"kind": self.kind, "stage": self.stage, **_state(self)}
+
+    @classmethod
+    def make(cls, kind: str, stage: int | None, time: float, mass: float, speed: float, flight_path_angle: float,
+             altitude: float, downrange: float, position: tuple[float, float, float],
+             velocity: tuple[float, float, float], frame: Frame | None,
+             offset: tuple[float, float, float]) -> Event:
+        """The same as the constructor, without its per-field ``object.__setattr__`` of a frozen
+        dataclass (a flight builds a dozen events: this is most of the Python around it)."""
+        e = object.__new__(cls)
+        object.__setattr__(e, "__dict__", {"kind": kind, "stage": stage, "time": time, "mass": mass, "speed": speed,
+                      "flight_path_angle": flight_path_angle, "altitude": altitude, "downrange": downrange,
+                      "position": position, "velocity": velocity, "frame": frame, "offset": offset})
+        return e
 
     def _track(self) -> dict[str, float]:
         f = self.frame
@@ -116,6 +110,14 @@ class Event:
                 "longitude": math.degrees(t["longitude"]), "heading": math.degrees(t["heading"])}
 
 
+def event_of(rec: list[float], frame: Frame | None, name: str | None = None) -> Event:
+    """An :class:`Event` of one record of :data:`rocketperf.flight.EVENT` (its fields, as floats)."""
+    kind, stage, t, m, v, gamma, h, downrange, px, py, pz, vx, vy, vz = rec
+    r_site = 0.0 if frame is None else frame.r_site
+    return Event.make(EVENT_NAMES[int(kind)] if name is None else name, int(stage) if stage > 0 else None, t, m, v,
+                      gamma, h, downrange, (r_site + px, py, pz), (vx, vy, vz), frame, (px, py, pz))
+
+
 def _state(e: Event) -> dict[str, float]:
     return {"time": e.time, "altitude": e.altitude, "speed": e.speed,
             "flight_path_angle": math.degrees(e.flight_path_angle), "downrange": e.downrange,
@@ -146,6 +148,14 @@ class Orbit:
     inclination: float = math.nan
     raan: float = math.nan
     argument_of_perigee: float = math.nan
+
+    @classmethod
+    def make(cls, **fields: Any) -> Orbit:
+        """The same as the constructor (every field by name), without a frozen dataclass's
+        per-field ``object.__setattr__``."""
+        o = object.__new__(cls)
+        o.__dict__.update(fields)
+        return o
 
     def as_dict(self) -> dict[str, Any]:
         """JSON form of the size and shape: the fields, a non-finite float (an unbound orbit's
@@ -191,7 +201,7 @@ class Flight:
     stage: np.ndarray
     radius: np.ndarray
     inertial_speed: np.ndarray
-    events: tuple[Event, ...]
+    event_rows: list[list[float]]
     max_speed: Maximum
     max_mach: Maximum
     max_dynamic_pressure: Maximum
@@ -208,6 +218,15 @@ class Flight:
     output_step: float = math.nan
     status: str = "ok"
     _derived: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
+
+    @classmethod
+    def make(cls, **fields: Any) -> Flight:
+        """The same as the constructor (every field by name but ``_derived``), without a frozen
+        dataclass's per-field ``object.__setattr__``."""
+        f = object.__new__(cls)
+        f.__dict__.update(fields)
+        f.__dict__["_derived"] = {}
+        return f
 
     def __getattr__(self, name: str) -> np.ndarray:
         if name in STATE:
@@ -233,9 +252,22 @@ class Flight:
             d["heading"] = fr.heading(r, v, f.pole, f.east0, f.azimuth)
         return d
 
+    @property
+    def events(self) -> tuple[Event, ...]:
+        """Every event, in time order (built from the core's records when first read)."""
+        d = self.__dict__["_derived"]
+        ev: tuple[Event, ...] | None = d.get("events")
+        if ev is None:
+            ev = d["events"] = tuple([event_of(r, self.frame) for r in self.event_rows])
+        return ev
+
     def find(self, kind: str, stage: int | None = None) -> list[Event]:
         """Events of ``kind`` (and ``stage`` when given), in time order."""
-        return [e for e in self.events if e.kind == kind and (stage is None or e.stage == stage)]
+        if "events" in self.__dict__["_derived"]:
+            return [e for e in self.events if e.kind == kind and (stage is None or e.stage == stage)]
+        code = float(EVENT_NAMES.index(kind))
+        return [event_of(r, self.frame) for r in self.event_rows
+                if r[0] == code and (stage is None or r[1] == stage)]
 
     @property
     def apogee(self) -> Event | None:

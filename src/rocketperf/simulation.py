@@ -12,13 +12,17 @@ import numpy as np
 
 from rocketperf.dynamics import AUX_NAMES, V_HOLD
 from rocketperf.errors import InputError
-from rocketperf.flight import EVENT_NAMES, X_DOWNRANGE, Status, fly
+from rocketperf.flight import IGNITION, LIFTOFF, X_DOWNRANGE, Status, fly
 from rocketperf.models import frame as fr
-from rocketperf.models.orbit import elements_3d, orientation
+from rocketperf.models.frame import Frame
+from rocketperf.models.orbit import cutoff_elements
 from rocketperf.models.site import InFlight, Launch, Planet, Site
 from rocketperf.models.vehicle import Vehicle
 from rocketperf.pack import Packed, pack
-from rocketperf.result import Event, Flight, Frame, Maximum, Orbit
+from rocketperf.result import Event, Flight, Maximum, Orbit, event_of
+
+#: ``Flight.status`` of each :class:`Status`.
+STATUS_NAMES = tuple(s.name.lower() for s in Status)
 from rocketperf.settings import Settings
 
 
@@ -32,54 +36,28 @@ def run_packed(pk: Packed) -> tuple[np.ndarray, ...]:
     return out
 
 
-def frame_of(site: Site, launch: Launch, planet: Planet, env: Any) -> Frame:
-    """The :class:`Frame` of a run."""
-    om = planet.rotation_rate
-    return Frame(latitude=math.radians(site.latitude), longitude=math.radians(site.longitude),
-                 azimuth=math.radians(launch.azimuth), r_site=env.r_site, pole=(env.kx, env.ky, env.kz),
-                 east0=(env.ex0, env.ey0, env.ez0), omega=(om * env.kx, om * env.ky, om * env.kz))
-
-
-def _event(rec: tuple[Any, ...], env: Any, frame: Frame, name: str | None = None) -> Event:
-    kind, stage, t, m, px, py, pz, vx, vy, vz, downrange = rec
-    rx = env.r_site + px
-    r = math.sqrt(rx * rx + py * py + pz * pz)
-    h = (px * (2.0 * env.r_site + px) + py * py + pz * pz) / (r + env.r_site)  # frame.altitude
-    v = math.sqrt(vx * vx + vy * vy + vz * vz)
-    # a speed below V_HOLD has no direction (the apogee of a vertical flight, a stall): the
-    # launch elevation is given, as the body still points there
-    gamma = math.asin(max(-1.0, min(1.0, (vx * rx + vy * py + vz * pz) / (r * v)))) if v > V_HOLD else env.elev
-    return Event(EVENT_NAMES[kind] if name is None else name, stage if stage > 0 else None, t, m, v, gamma,
-                 h, downrange, (rx, py, pz), (vx, vy, vz), frame, (px, py, pz))
-
-
 def cutoff_orbit(env: Any, frame: Frame, event: Event, t_liftoff: float = 0.0) -> Orbit:
     """The orbit of a state (at final cutoff) of a run packed into ``env``; altitudes above sea level.
 
     The same elements, radius and in-orbit test as the compiled core's check at final cutoff
-    (:func:`rocketperf.flight._final_cutoff`): in orbit when bound with the perigee above
-    ``env.min_perigee`` (``Settings.min_perigee``).  The inertial velocity adds the ground's
-    own; the node is measured from the prime meridian's direction at ``t_liftoff``.
+    (:func:`rocketperf.flight._final_cutoff`, both :func:`rocketperf.models.orbit.cutoff_elements`):
+    in orbit when bound with the perigee above ``env.min_perigee`` (``Settings.min_perigee``).
+    The inertial velocity adds the ground's own; the node is measured from the prime meridian's
+    direction at ``t_liftoff``.
     """
-    rx, ry, rz = event.position
-    vx, vy, vz = event.velocity
-    wx, wy, wz = frame.omega
-    vx, vy, vz = vx + wy * rz - wz * ry, vy + wz * rx - wx * rz, vz + wx * ry - wy * rx
-    el = elements_3d(rx, ry, rz, vx, vy, vz, env.mu)
-    perigee = float(el.r_perigee - env.radius)
-    bound = el.eccentricity < 1.0
-    # the node is measured from the prime meridian's direction at liftoff: the planet has turned
-    # by omega (t - t_liftoff) since, so that direction is the meridian's now turned back
-    pole = np.asarray(frame.pole)
-    prime = fr.from_ecef(np.array([1.0, 0.0, 0.0]), frame.latitude, frame.longitude, frame.azimuth)
-    omega = math.sqrt(wx * wx + wy * wy + wz * wz)
-    ref = fr.rotate(prime, pole, -omega * (event.time - t_liftoff))
-    inc, raan, argp = orientation(el, pole, ref)
-    return Orbit(semi_major_axis=float(el.semi_major_axis), eccentricity=float(el.eccentricity),
-                 perigee_altitude=perigee, apogee_altitude=float(el.r_apogee - env.radius),
-                 energy=float(el.energy), period=float(el.period) if bound else None,
-                 in_orbit=bool(bound and perigee > env.min_perigee), inclination=inc, raan=raan,
-                 argument_of_perigee=argp)
+    (rx, ry, rz), (vx, vy, vz), (wx, wy, wz), (kx, ky, kz) = event.position, event.velocity, frame.omega, frame.pole
+    el = cutoff_elements(rx, ry, rz, vx, vy, vz, env.mu, wx, wy, wz, kx, ky, kz, env.pmx, env.pmy, env.pmz,
+                         event.time - t_liftoff)
+    return _orbit(env, *el)
+
+
+def _orbit(env: Any, sma: float, ecc: float, energy: float, rp: float, ra: float, period: float, inc: float,
+           raan: float, argp: float) -> Orbit:
+    perigee = rp - env.radius
+    bound = ecc < 1.0
+    return Orbit.make(semi_major_axis=sma, eccentricity=ecc, perigee_altitude=perigee, apogee_altitude=ra - env.radius,
+                      period=period if bound else None, energy=energy, in_orbit=bool(bound and perigee > env.min_perigee),
+                      inclination=inc, raan=raan, argument_of_perigee=argp)
 
 
 def _drag_warnings(vehicle: Vehicle, max_mach: float) -> list[str]:
@@ -157,56 +135,75 @@ def flight_of(pk: Packed, vehicle: Vehicle, site: Site, launch: Launch, planet: 
     """Fly packed data and build the :class:`Flight` (the second half of :func:`simulate`)."""
     env = pk.values
     T, Y, X, KS, E, FIN, ST = run_packed(pk)
-    st = ST[0]
-    status = int(st["status"])
-    frame = frame_of(site, launch, planet, env)
-    events = tuple(_event(rec, env, frame) for rec in E.tolist())
-    final = _event(FIN[0].tolist(), env, frame, "final")
-    lifted = start is not None or any(e.kind == "liftoff" for e in events)
-    err = _failure(vehicle, status, final.time, settings, lifted, final.speed, env.v_limit)
+    (mv_t, mv, mm_t, mm, mq_t, mq, ma_t, ma, rhs, steps, rejected, status, n_events, out_step,
+     cut, *cutoff) = ST.view(np.float64).tolist()
+    rhs, steps, rejected, status, n_events = int(rhs), int(steps), int(rejected), int(status), int(n_events)
+    frame = pk.frame
+    rows = E.view(np.float64).reshape(-1, len(E.dtype.names or ())).tolist()
+    final = event_of(FIN.view(np.float64).tolist(), frame, "final")
+    lifted = start is not None or any(r[0] == LIFTOFF for r in rows)
     if status == Status.INTERRUPTED:
         raise KeyboardInterrupt
+    err = _failure(vehicle, status, final.time, settings, lifted, final.speed, env.v_limit)
     if err is not None:
         raise err
-    warnings = list(pk.warnings) + _drag_warnings(vehicle, float(st["max_mach"]))
+    warnings = list(pk.warnings)
+    warnings += _drag_warnings(vehicle, mm)
     if status == Status.STEP_LIMIT:
         warnings.append(f"stopped after {settings.max_steps} steps at t = {final.time:.6g} s")
     elif status == Status.STEP_UNDERFLOW:
         warnings.append(f"the adaptive step size fell below 1e-12 s at t = {final.time:.6g} s; "
                         f"the run stopped there")
-    if int(st["events"]) > len(E):
-        warnings.append(f"{int(st['events'])} events; the first {len(E)} are listed")
-    warnings += _descending_ignitions(events, launch, vehicle)
-    cut = [e for e in events if e.kind == "burnout" and e.stage == len(vehicle.stages)]
-    t_lift = next((e.time for e in events if e.kind == "liftoff"), 0.0)
-    orbit = cutoff_orbit(env, frame, cut[0], t_lift) if cut else None
-    n = len(T)
-    r = Y[:, 1:4].copy()
-    r[:, 0] += env.r_site
-    v = Y[:, 4:7]
-    radius = np.sqrt(np.einsum("ij,ij->i", r, r)) if n else np.zeros(0)
-    speed = np.sqrt(np.einsum("ij,ij->i", v, v)) if n else np.zeros(0)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        sin_g = np.einsum("ij,ij->i", r, v) / (radius * speed) if n else np.zeros(0)
-    gamma = np.where(speed > V_HOLD, np.arcsin(np.clip(np.nan_to_num(sin_g), -1.0, 1.0)), env.elev)
-    states = np.column_stack([Y[:, 0], speed, gamma, fr.altitudes(Y[:, 1:4], env.r_site), X[:, X_DOWNRANGE]]) if n \
-        else np.zeros((0, 5))
-    inertial = frame.inertial_velocity(r, v) if n else np.zeros((0, 3))
-    return Flight(
-        name=vehicle.name, method=settings.method, time=T, states=states, aux=X[:, :len(AUX_NAMES)],
-        stage=KS + 1, radius=radius, inertial_speed=np.sqrt(np.einsum("ij,ij->i", inertial, inertial)),
-        events=events, max_speed=Maximum(float(st["max_speed_time"]), float(st["max_speed"])),
-        max_mach=Maximum(float(st["max_mach_time"]), float(st["max_mach"])),
-        max_dynamic_pressure=Maximum(float(st["max_q_time"]), float(st["max_q"])),
-        max_acceleration=Maximum(float(st["max_acc_time"]), float(st["max_acc"])),
+    if n_events > len(E):
+        warnings.append(f"{n_events} events; the first {len(E)} are listed")
+    if len(vehicle.stages) > 1:
+        warnings += _descending_ignitions([event_of(r, frame) for r in rows if r[0] == IGNITION], launch, vehicle)
+    orbit = _orbit(env, *cutoff) if cut else None
+    series = _series(T, Y, X, KS, env, frame)
+    return Flight.make(
+        name=vehicle.name, method=settings.method, time=T, states=series[0], aux=series[1],
+        stage=series[2], radius=series[3], inertial_speed=series[4],
+        event_rows=rows, max_speed=Maximum(mv_t, mv), max_mach=Maximum(mm_t, mm),
+        max_dynamic_pressure=Maximum(mq_t, mq), max_acceleration=Maximum(ma_t, ma),
         final=final, planet={"radius": planet.radius, "g0": planet.g0, "mu": planet.mu},
         orbit=orbit, warnings=tuple(warnings),
-        counts={"rhs_evaluations": int(st["rhs"]), "steps": int(st["steps"]), "rejected": int(st["rejected"])},
-        position=r, velocity=np.array(v), offset=np.array(Y[:, 1:4]), frame=frame, output_step=float(st["output_step"]),
-        status=Status(status).name.lower())
+        counts={"rhs_evaluations": rhs, "steps": steps, "rejected": rejected},
+        position=series[5], velocity=series[6], offset=series[7], frame=frame, output_step=out_step,
+        status=STATUS_NAMES[status])
 
 
-def _descending_ignitions(events: tuple[Event, ...], launch: Launch, vehicle: Vehicle) -> list[str]:
+def _empty(*shape: int) -> np.ndarray:
+    a = np.zeros(shape)
+    a.setflags(write=False)
+    return a
+
+
+#: The series of a run without a time series (``record=False``): shared, read-only.
+_NO_SERIES = (_empty(0, 5), _empty(0, len(AUX_NAMES)), np.zeros(0, np.int64), _empty(0), _empty(0), _empty(0, 3),
+              _empty(0, 3), _empty(0, 3))
+
+
+def _series(T: np.ndarray, Y: np.ndarray, X: np.ndarray, KS: np.ndarray, env: Any,
+            frame: Frame) -> tuple[np.ndarray, ...]:
+    """The Flight's arrays from the core's records: states (the thesis's five), auxiliaries,
+    stage (1-based), radius, inertial speed, position, velocity, offset."""
+    if len(T) == 0:
+        return _NO_SERIES
+    r = Y[:, 1:4].copy()
+    r[:, 0] += env.r_site
+    v = np.ascontiguousarray(Y[:, 4:7])
+    radius = np.sqrt(np.einsum("ij,ij->i", r, r))
+    speed = np.sqrt(np.einsum("ij,ij->i", v, v))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        sin_g = np.einsum("ij,ij->i", r, v) / (radius * speed)
+    gamma = np.where(speed > V_HOLD, np.arcsin(np.clip(np.nan_to_num(sin_g), -1.0, 1.0)), env.elev)
+    states = np.column_stack([Y[:, 0], speed, gamma, fr.altitudes(Y[:, 1:4], env.r_site), X[:, X_DOWNRANGE]])
+    inertial = frame.inertial_velocity(r, v)
+    return (states, X[:, :len(AUX_NAMES)], KS + 1, radius, np.sqrt(np.einsum("ij,ij->i", inertial, inertial)), r, v,
+            np.ascontiguousarray(Y[:, 1:4]))
+
+
+def _descending_ignitions(events: list[Event], launch: Launch, vehicle: Vehicle) -> list[str]:
     """A warning for each upper stage that ignites while falling in a (non-vertical) gravity turn:
     its thrust then points along the velocity, towards the ground (issue 16).  A vertical flight
     thrusts straight up, ascending or descending (docs/model.md)."""
@@ -225,4 +222,4 @@ def _descending_ignitions(events: tuple[Event, ...], launch: Launch, vehicle: Ve
     return out
 
 
-__all__ = ["FlightError", "cutoff_orbit", "flight_of", "frame_of", "run_packed", "simulate"]
+__all__ = ["FlightError", "cutoff_orbit", "flight_of", "run_packed", "simulate"]

@@ -18,7 +18,7 @@ from typing import NamedTuple
 import numpy as np
 
 from rocketperf._jit import Array, Record, jit, jit_inline
-from rocketperf.dynamics import rates_into
+from rocketperf.dynamics import rates_into, rates_row
 from rocketperf.integrate.tableaux import Tableau
 
 #: Interpolant codes of :class:`Tab`.
@@ -80,7 +80,8 @@ def stage_rates(t: float, y: Array, h: float, A: Array, c: Array, K: Array, tmp:
                 env: Record, stages: np.ndarray, md: Record, data: Array, aux: Array) -> None:
     """Stages ``i0 .. i1 - 1`` of a step of size ``h`` from (t, y): ``K[i] = f(t + c_i h, y + h sum A_ij K_j)``.
 
-    After stage ``S`` (``i1 = S + 1``) ``tmp`` holds ``y_new`` and ``aux`` the outputs there.
+    After stage ``S`` (``i1 = S + 1``) ``tmp`` holds ``y_new`` and ``aux`` the outputs there
+    (only the last stage writes ``aux``).
     """
     n = y.shape[0]
     for i in range(i0, i1):
@@ -89,7 +90,10 @@ def stage_rates(t: float, y: Array, h: float, A: Array, c: Array, K: Array, tmp:
             for m in range(i):
                 acc += A[i, m] * K[m, j]
             tmp[j] = y[j] + h * acc
-        rates_into(t + c[i] * h, tmp, K, i, env, stages, md, data, aux)
+        if i == i1 - 1:
+            rates_into(t + c[i] * h, tmp, K, i, env, stages, md, data, aux)
+        else:
+            rates_row(t + c[i] * h, tmp, K, i, env, stages, md, data)
 
 
 @jit

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -38,6 +39,11 @@ class DragProfile:
         object.__setattr__(self, "mach", m)
         object.__setattr__(self, "cd", off)
         object.__setattr__(self, "cd_power_on", on)
+
+    @cached_property
+    def mach_step(self) -> float:
+        """The Mach spacing of evenly spaced rows, else 0 (:func:`uniform_step`; computed once)."""
+        return uniform_step(self.mach)
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -7,6 +7,7 @@ with :func:`thesis_layers`.  Names map to codes in :data:`ATMOSPHERES`.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
@@ -40,6 +41,7 @@ def _layer_state(T1: float, rho1: float, a: float, dH: float, g0: float) -> tupl
     return T, rho1 * (T / T1) ** (-(g0 / (a * R_AIR) + 1.0))
 
 
+@lru_cache(maxsize=256)
 def thesis_layers(site_altitude: float, temperature: float, density: float,
                   radius: float, g0: float) -> np.ndarray:
     """Layer table ``[[H_base, T_base, lapse, rho_base], ...]`` anchored at the site.
@@ -56,7 +58,9 @@ def thesis_layers(site_altitude: float, temperature: float, density: float,
         Hb, Tb, a, rb = rows[-1]
         T1, r1 = _layer_state(Tb, rb, a, base - Hb, g0)
         rows.append((base, T1, lapse, r1))
-    return np.array(rows, dtype=np.float64)
+    out = np.array(rows, dtype=np.float64)
+    out.setflags(write=False)  # cached: shared by every run of the same site
+    return out
 
 
 @jit_inline

@@ -81,6 +81,27 @@ def east_north(rx: float, ry: float, rz: float, kx: float, ky: float, kz: float,
 
 # ------------------------------------------------------------------------ outputs (numpy, Python)
 
+class Frame(NamedTuple):
+    """Where the pad frame is (docs/model.md): the site and launch direction, the planet's turn.
+
+    Angles [rad]; ``pole``, ``east0`` and ``omega`` in pad-frame components.
+    """
+
+    latitude: float
+    longitude: float
+    azimuth: float
+    r_site: float
+    pole: tuple[float, float, float]
+    east0: tuple[float, float, float]
+    omega: tuple[float, float, float]
+
+    def inertial_velocity(self, r: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Ground velocity plus the ground's own, ``v + omega x r`` (rows of vectors)."""
+        out: np.ndarray = np.asarray(v) + np.cross(np.asarray(self.omega), np.asarray(r))
+        return out
+
+
+
 def altitudes(p: np.ndarray, r_site: float) -> np.ndarray:
     """:func:`altitude` of rows of pad-relative positions (numpy)."""
     p = np.asarray(p, dtype=float)
@@ -106,6 +127,25 @@ def to_ecef(vectors: np.ndarray, latitude: float, longitude: float, azimuth: flo
     basis = np.stack([up, d, left])  # rows: the pad axes in ECEF
     out: np.ndarray = np.asarray(vectors) @ basis
     return out
+
+
+def prime_meridian(latitude: float, longitude: float, azimuth: float) -> tuple[float, float, float]:
+    """The direction of latitude 0, longitude 0 (ECEF x) in the pad frame (angles [rad])."""
+    sl, cl, so, co = math.sin(latitude), math.cos(latitude), math.sin(longitude), math.cos(longitude)
+    sa, ca = math.sin(azimuth), math.cos(azimuth)
+    # x . up, x . east, x . north at the pad; then d = sin(az) east + cos(az) north, l = up x d
+    u, e, n = cl * co, -so, -sl * co
+    return u, sa * e + ca * n, sa * n - ca * e
+
+
+def rotate_tuple(v: tuple[float, float, float], k: tuple[float, float, float],
+                 angle: float) -> tuple[float, float, float]:
+    """:func:`rotate` of one vector, on floats."""
+    c, s = math.cos(angle), math.sin(angle)
+    kv = k[0] * v[0] + k[1] * v[1] + k[2] * v[2]
+    cx, cy, cz = k[1] * v[2] - k[2] * v[1], k[2] * v[0] - k[0] * v[2], k[0] * v[1] - k[1] * v[0]
+    return (v[0] * c + cx * s + k[0] * kv * (1 - c), v[1] * c + cy * s + k[1] * kv * (1 - c),
+            v[2] * c + cz * s + k[2] * kv * (1 - c))
 
 
 def from_ecef(vectors: np.ndarray, latitude: float, longitude: float, azimuth: float) -> np.ndarray:

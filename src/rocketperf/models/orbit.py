@@ -102,31 +102,71 @@ def elements(r: float, v: float, gamma: float, mu: float, u_in: float, u_cross: 
     return out
 
 
-def orientation(el: Elements, pole: np.ndarray, reference: np.ndarray) -> tuple[float, float, float]:
+class CutoffOrbit(NamedTuple):
+    """The elements at final cutoff that a run reports (:func:`cutoff_elements`)."""
+
+    semi_major_axis: float
+    eccentricity: float
+    energy: float
+    r_perigee: float
+    r_apogee: float
+    period: float
+    inclination: float
+    raan: float
+    argument_of_perigee: float
+
+
+@jit
+def orientation(el: Elements, kx: float, ky: float, kz: float, xx: float, xy: float,
+                xz: float) -> tuple[float, float, float]:
     """[rad] inclination, right ascension of the ascending node and argument of perigee.
 
-    ``pole`` is the planet's axis and ``reference`` a unit vector of its equatorial plane from
-    which the node is measured (eastwards), both in the frame of ``el``.  The node is nan for an
-    equatorial orbit (no node) and the argument of perigee nan for a circular one.
+    ``k`` is the planet's axis and ``x`` a unit vector of its equatorial plane from which the node
+    is measured (eastwards), both in the frame of ``el``.  The node is nan for an equatorial orbit
+    (no node) and the argument of perigee nan for a circular one.
     """
-    k = np.asarray(pole, dtype=float)
-    x = np.asarray(reference, dtype=float)
-    y = np.cross(k, x)
-    h = np.array([el.hx, el.hy, el.hz])
-    e = np.array([el.ex, el.ey, el.ez])
-    hm = float(np.linalg.norm(h))
+    yx, yy, yz = ky * xz - kz * xy, kz * xx - kx * xz, kx * xy - ky * xx  # k x x: east of it
+    hx, hy, hz = el.hx, el.hy, el.hz
+    hm = math.sqrt(hx * hx + hy * hy + hz * hz)
     if hm == 0.0:
         return math.nan, math.nan, math.nan
-    inc = math.acos(max(-1.0, min(1.0, float(h @ k) / hm)))
-    n = np.cross(k, h)
-    nm = float(np.linalg.norm(n))
+    inc = math.acos(max(-1.0, min(1.0, (hx * kx + hy * ky + hz * kz) / hm)))
+    nx, ny, nz = ky * hz - kz * hy, kz * hx - kx * hz, kx * hy - ky * hx  # the node line: k x h
+    nm = math.sqrt(nx * nx + ny * ny + nz * nz)
     if nm <= 1e-12 * hm:
         return inc, math.nan, math.nan
-    raan = math.atan2(float(n @ y), float(n @ x)) % (2.0 * math.pi)
-    em = float(np.linalg.norm(e))
+    raan = math.atan2(nx * yx + ny * yy + nz * yz, nx * xx + ny * xy + nz * xz) % (2.0 * math.pi)
+    ex, ey, ez = el.ex, el.ey, el.ez
+    em = math.sqrt(ex * ex + ey * ey + ez * ez)
     if not em > 1e-12:
         return inc, raan, math.nan
-    argp = math.acos(max(-1.0, min(1.0, float(n @ e) / (nm * em))))
-    if float(e @ k) < 0.0:
+    argp = math.acos(max(-1.0, min(1.0, (nx * ex + ny * ey + nz * ez) / (nm * em))))
+    if ex * kx + ey * ky + ez * kz < 0.0:
         argp = 2.0 * math.pi - argp
     return inc, raan, argp
+
+
+@jit
+def cutoff_elements(rx: float, ry: float, rz: float, vx: float, vy: float, vz: float, mu: float, wx: float,
+                    wy: float, wz: float, kx: float, ky: float, kz: float, px: float, py: float, pz: float,
+                    dt: float) -> CutoffOrbit:
+    """The orbit of a ground-relative state in the planet's turning frame, as a run reports it.
+
+    The inertial velocity is ``v + w x r`` (``w`` the rotation vector); ``k`` is the planet's
+    axis, ``p`` the prime meridian's direction (latitude 0, longitude 0) in the frame now, and
+    the node is measured from where that meridian was ``dt`` seconds earlier (at liftoff: the
+    planet has turned by |w| dt since).  Both the core's in-orbit check at final cutoff and
+    :func:`rocketperf.simulation.cutoff_orbit` read these.
+    """
+    ivx, ivy, ivz = vx + wy * rz - wz * ry, vy + wz * rx - wx * rz, vz + wx * ry - wy * rx
+    el = elements_3d(rx, ry, rz, ivx, ivy, ivz, mu)
+    ang = -math.sqrt(wx * wx + wy * wy + wz * wz) * dt
+    c, s = math.cos(ang), math.sin(ang)
+    kp = kx * px + ky * py + kz * pz
+    cx, cy, cz = ky * pz - kz * py, kz * px - kx * pz, kx * py - ky * px
+    qx = px * c + cx * s + kx * kp * (1.0 - c)
+    qy = py * c + cy * s + ky * kp * (1.0 - c)
+    qz = pz * c + cz * s + kz * kp * (1.0 - c)
+    inc, raan, argp = orientation(el, kx, ky, kz, qx, qy, qz)
+    return CutoffOrbit(el.semi_major_axis, el.eccentricity, el.energy, el.r_perigee, el.r_apogee, el.period,
+                       inc, raan, argp)

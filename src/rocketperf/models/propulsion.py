@@ -5,11 +5,13 @@ Mass flow is ``T / (Isp g0)`` with ``g0`` the run's standard gravity
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
-from rocketperf._jit import jit_inline
+from rocketperf._jit import jit, jit_inline
 from rocketperf.errors import InputError
 from rocketperf.models._checks import positive
 
@@ -44,9 +46,9 @@ class ThrustCurve:
         object.__setattr__(self, "times", t)
         object.__setattr__(self, "thrusts", f)
 
-    @property
+    @cached_property
     def total_impulse(self) -> float:
-        """[N s] area under the curve."""
+        """[N s] area under the curve (the curve is immutable: computed once)."""
         return float(np.sum(0.5 * (self.thrusts[1:] + self.thrusts[:-1]) * np.diff(self.times)))
 
 
@@ -73,6 +75,7 @@ class ThrustToWeight:
 Propulsion = ThrustCurve | ConstantThrust | ThrustToWeight
 
 
+@jit
 def curve_burn_time(times: np.ndarray, thrusts: np.ndarray, propellant: float, isp: float,
                     g0: float) -> float:
     """Time since ignition [s] at which the curve has burnt ``propellant`` [kg], or its end.
@@ -91,7 +94,7 @@ def curve_burn_time(times: np.ndarray, thrusts: np.ndarray, propellant: float, i
             if abs(slope) * dt < 1e-12 * max(f0, 1.0):
                 tau = rest / f0
             else:  # f0 tau + slope tau^2 / 2 = rest
-                tau = (-f0 + np.sqrt(f0 * f0 + 2.0 * slope * rest)) / slope
+                tau = (-f0 + math.sqrt(f0 * f0 + 2.0 * slope * rest)) / slope
             return float(times[i] + min(max(tau, 0.0), dt))
         done += seg
     return float(times[-1])

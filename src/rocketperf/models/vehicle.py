@@ -4,6 +4,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from math import pi
+from typing import NamedTuple
 
 import numpy as np
 
@@ -99,8 +100,7 @@ class Vehicle:
         return [m - s.propellant_mass for m, s in zip(self.ignition_masses(), self.stages, strict=True)]
 
 
-@dataclass(frozen=True, eq=False)
-class StageThrust:
+class StageThrust(NamedTuple):
     """A stage's propulsion as flown: after ``thrust_scale`` and ``burn_time_scale`` (SI).
 
     Attributes
@@ -133,7 +133,8 @@ def stage_thrust(stage: Stage, m_ignition: float, g0: float) -> StageThrust:
     p, scale, stretch = stage.propulsion, stage.thrust_scale, stage.burn_time_scale
     c = stage.isp * g0
     if isinstance(p, ThrustCurve):
-        times, forces = p.times * stretch, p.thrusts * (scale / stretch)
+        times = p.times if stretch == 1.0 else p.times * stretch
+        forces = p.thrusts if scale == stretch else p.thrusts * (scale / stretch)
         tb = curve_burn_time(times, forces, stage.propellant_mass, stage.isp, g0)
         whole = p.total_impulse * scale / c
         burnt = min(stage.propellant_mass, whole)
@@ -149,8 +150,7 @@ def stage_thrust(stage: Stage, m_ignition: float, g0: float) -> StageThrust:
                        stage.propellant_mass)
 
 
-@dataclass(frozen=True, eq=False)
-class StageDrag:
+class StageDrag(NamedTuple):
     """A stage's drag coefficient as flown: after ``cd_scale``.
 
     Attributes
@@ -163,6 +163,7 @@ class StageDrag:
     mach: np.ndarray | None
     cd_off: np.ndarray | float
     cd_on: np.ndarray | float
+    mach_step: float = 0.0  # the rows' Mach spacing when even (the core's O(1) lookup), else 0
 
     def at(self, mach: float, burning: bool) -> float:
         """CD at ``mach``: a table is read linearly between rows, its ends held (ERRATA drag.m)."""
@@ -182,7 +183,10 @@ def stage_drag(stage: Stage) -> StageDrag:
     a = stage.aero
     if isinstance(a, DragProfile):
         on = a.cd if a.cd_power_on is None else a.cd_power_on  # set by DragProfile itself
-        return StageDrag(a.mach, a.cd * stage.cd_scale, on * stage.cd_scale)
+        k = stage.cd_scale
+        if k == 1.0:
+            return StageDrag(a.mach, a.cd, on, a.mach_step)
+        return StageDrag(a.mach, a.cd * k, on * k, a.mach_step)
     if isinstance(a, ConstantCD):
         cd = a.cd * stage.cd_scale
         return StageDrag(None, cd, cd)

@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from rocketperf.errors import InputError
 from rocketperf.models._checks import finite, non_negative
+from rocketperf.models._tables import uniform_step
 
 #: What the altitudes of a profile are measured from.
 REFERENCES = ("sea_level", "site")
@@ -84,10 +86,15 @@ class Wind:
         e, n = components(s, direction)
         return cls(altitude=np.asarray(altitude, dtype=float), east=e, north=n, above=above, name=name)
 
-    @property
+    @cached_property
     def max_speed(self) -> float:
         """[m/s] the largest wind speed of the table (the interpolation never exceeds it)."""
         return float(np.max(np.hypot(self.east, self.north)))
+
+    @cached_property
+    def step(self) -> float:
+        """[m] the altitudes' spacing when even, else 0 (the core's O(1) lookup)."""
+        return uniform_step(self.altitude)
 
     def at(self, altitude: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
         """East and north components [m/s] at ``altitude`` [m, in the table's reference]."""
