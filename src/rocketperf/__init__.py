@@ -1,6 +1,7 @@
 """rocketperf: flight performance of single- and multi-stage rockets.
 
-A 2-D point-mass gravity-turn model (Chang 2020, with ERRATA) integrated with a
+A point-mass model in three dimensions over a spherical, rotating planet, with wind, whose
+planar case is the 2-D gravity-turn model of Chang (2020, with ERRATA), integrated with a
 choice of Runge-Kutta methods, up to and including orbit.
 
 >>> from rocketperf import simulate                    # doctest: +SKIP

@@ -253,7 +253,9 @@ def kick_report(result: KickResult, turn_altitude: float, label: str) -> str:
 #: Row labels of the Monte Carlo statistics (keys of ``MonteCarlo.statistics()``).
 _MC_LABELS = {"apogee": "apogee [m]", "apogee_time": "time of apogee [s]", "max_speed": "max speed [m/s]",
               "max_mach": "max Mach", "max_dynamic_pressure": "max dyn. pressure [Pa]",
-              "impact_downrange": "impact downrange [m]", "perigee_altitude": "orbit perigee [m]"}
+              "impact_downrange": "impact downrange [m]", "perigee_altitude": "orbit perigee [m]",
+              "impact_crossrange": "impact crossrange [m]", "impact_east": "impact east [m]",
+              "impact_north": "impact north [m]"}
 
 
 def montecarlo_table(mc: MonteCarlo, percentiles: tuple[int, ...]) -> str:

@@ -34,7 +34,7 @@ def build_parser() -> argparse.ArgumentParser:
     """The parser of every command in :data:`COMMANDS`."""
     parser = argparse.ArgumentParser(
         prog="rocketperf", description="Flight performance of single- and multi-stage rockets "
-                                       "(2-D point-mass gravity turn, up to and including orbit).")
+                                       "(3-D point-mass model over a rotating Earth, with wind; up to and including orbit).")
     parser.add_argument("--version", action="version", version=f"rocketperf {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for command in COMMANDS.values():
