@@ -60,16 +60,13 @@ class Event:
         return e
 
     def _track(self) -> dict[str, float]:
-        f = self.frame
-        if f is None:
-            return dict.fromkeys(TRACK, math.nan)
-        r = np.array([self.position])
-        v = np.array([self.velocity])
-        east, north = fr.ground_offsets(r, f.r_site, f.azimuth)
-        lat, lon = fr.latitude_longitude(r, f.latitude, f.longitude, f.azimuth)
-        return {"crossrange": float(fr.crossrange(r, f.r_site)[0]), "east": float(east[0]), "north": float(north[0]),
-                "latitude": float(lat[0]), "longitude": float(lon[0]),
-                "heading": float(fr.heading(r, v, f.pole, f.east0, f.azimuth)[0])}
+        cached: dict[str, float] | None = self.__dict__.get("_place")
+        if cached is None:
+            f = self.frame
+            values = (math.nan,) * 6 if f is None else fr.track_point(self.position, self.velocity, f)
+            cached = dict(zip(TRACK, values, strict=True))
+            object.__setattr__(self, "_place", cached)
+        return cached
 
     @property
     def crossrange(self) -> float:

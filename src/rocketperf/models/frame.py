@@ -102,6 +102,51 @@ class Frame(NamedTuple):
 
 
 
+def track_point(r: tuple[float, float, float], v: tuple[float, float, float], frame: Frame) -> tuple[float, ...]:
+    """(crossrange, east, north, latitude, longitude, heading) of one state: the scalar form of
+    :func:`crossrange`, :func:`ground_offsets`, :func:`latitude_longitude` and :func:`heading`."""
+    ru, rd, rl = r
+    r_site, az = frame.r_site, frame.azimuth
+    cross = r_site * math.atan2(-rl, math.hypot(ru, rd))
+    sa, ca = math.sin(az), math.cos(az)
+    e, n = sa * rd - ca * rl, ca * rd + sa * rl
+    horiz = math.hypot(e, n)
+    dist = r_site * math.atan2(horiz, ru)
+    east, north = (dist * e / horiz, dist * n / horiz) if horiz > 0 else (0.0, 0.0)
+    sl, cl = math.sin(frame.latitude), math.cos(frame.latitude)
+    so, co = math.sin(frame.longitude), math.cos(frame.longitude)
+    # ECEF of the pad axes: up, d = sin(az) east + cos(az) north, l = up x d
+    up = (cl * co, cl * so, sl)
+    ea = (-so, co, 0.0)
+    no = (-sl * co, -sl * so, cl)
+    d = tuple(sa * ea[i] + ca * no[i] for i in range(3))
+    left = (up[1] * d[2] - up[2] * d[1], up[2] * d[0] - up[0] * d[2], up[0] * d[1] - up[1] * d[0])
+    x = [ru * up[i] + rd * d[i] + rl * left[i] for i in range(3)]
+    rm = math.sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])
+    lat = math.asin(max(-1.0, min(1.0, x[2] / rm)))
+    lon = math.atan2(x[1], x[0])
+    # heading: local east and north at r
+    ux, uy, uz = ru / rm, rd / rm, rl / rm
+    kx, ky, kz = frame.pole
+    ex, ey, ez = ky * uz - kz * uy, kz * ux - kx * uz, kx * uy - ky * ux
+    s_ = math.sqrt(ex * ex + ey * ey + ez * ez)
+    if s_ < _ON_AXIS:
+        e0 = frame.east0
+        dot = e0[0] * ux + e0[1] * uy + e0[2] * uz
+        ex, ey, ez = e0[0] - dot * ux, e0[1] - dot * uy, e0[2] - dot * uz
+        s_ = math.sqrt(ex * ex + ey * ey + ez * ez)
+    ex, ey, ez = ex / s_, ey / s_, ez / s_
+    nx, ny, nz = uy * ez - uz * ey, uz * ex - ux * ez, ux * ey - uy * ex
+    vx, vy, vz = v
+    ve, vn = vx * ex + vy * ey + vz * ez, vx * nx + vy * ny + vz * nz
+    speed = math.sqrt(vx * vx + vy * vy + vz * vz)
+    if speed == 0.0 or math.hypot(ve, vn) <= 1e-9 * speed:
+        hdg = az % (2.0 * math.pi)
+    else:
+        hdg = math.atan2(ve, vn) % (2.0 * math.pi)
+    return cross, east, north, lat, lon, hdg
+
+
 def altitudes(p: np.ndarray, r_site: float) -> np.ndarray:
     """:func:`altitude` of rows of pad-relative positions (numpy)."""
     p = np.asarray(p, dtype=float)
