@@ -269,10 +269,14 @@ def rates(t: float, m: float, px: float, py: float, pz: float, vx: float, vy: fl
         dvz = Tm * bz - dmv * az + fz
         if env.n_state > N_STATE:
             if va > V_HOLD:
+                # towards the relative wind along the unit sphere at b/|b|: |b| is then neutral
+                # (with b itself, |b| would grow without bound once b . v_a < 0, after an apogee)
                 c0, c1, c2 = ax / va, ay / va, az / va
-                dot = b0 * c0 + b1 * c1 + b2 * c2
+                bn = math.sqrt(b0 * b0 + b1 * b1 + b2 * b2)
+                n0, n1, n2 = b0 / bn, b1 / bn, b2 / bn
+                dot = n0 * c0 + n1 * c1 + n2 * c2
                 kr = env.weathercock
-                k0, k1, k2 = kr * (c0 - dot * b0), kr * (c1 - dot * b1), kr * (c2 - dot * b2)
+                k0, k1, k2 = kr * (c0 - dot * n0), kr * (c1 - dot * n1), kr * (c2 - dot * n2)
             if env.spin:  # the body keeps its inertial direction: -w x b in the turning frame
                 k0 -= env.wy * b2 - env.wz * b1
                 k1 -= env.wz * b0 - env.wx * b2

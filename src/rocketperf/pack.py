@@ -173,7 +173,9 @@ def pack(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings:
         s, v0 = (0.0,) * 6, 0.0
     attitude = ATTITUDES[launch.attitude]
     tab = get_tab(get_method(settings.method))
-    in_main = threading.current_thread() is threading.main_thread()
+    # the C-level signal check: from the main thread of compiled code only (plain Python, with
+    # NUMBA_DISABLE_JIT, is interrupted by Python itself)
+    in_main = threading.current_thread() is threading.main_thread() and not getattr(numba_config, "DISABLE_JIT", False)
     if site.atmosphere == "thesis":
         layers = thesis_layers(site.altitude, site.temperature, site.density, planet.radius, g0)
         lay0, lay_n = tables.add(layers.reshape(-1)), len(layers)

@@ -8,8 +8,8 @@ Modes (``Launch.attitude``, docs/model.md):
   azimuth, against the local horizontal and north where the vehicle is (RocketPy's 3-DOF
   default on a flat Earth);
 - ``"weathercock"``: the body axis ``b`` turns towards the relative wind at the finite rate
-  ``weathercock_rate`` k [1/s], ``b' = k (v_a/|v_a| - (b . v_a/|v_a|) b)`` (RocketPy's
-  coefficient), and otherwise keeps its inertial direction;
+  ``weathercock_rate`` k [1/s], ``b' = k (v_a/|v_a| - (b^ . v_a/|v_a|) b^)``, ``b^ = b/|b|``
+  (RocketPy's coefficient), and otherwise keeps its inertial direction;
 
 and, per stage, an :class:`AttitudeProgram`: a table of time since the stage's ignition ->
 elevation and azimuth of the body axis (as OpenTsiolkovsky's attitude file), linear between
