@@ -114,7 +114,7 @@ def test_fly_json_does_not_import_matplotlib():
 def read_csv(path: Path) -> tuple[list[str], list[dict[str, float]]]:
     with open(path, newline="") as fh:
         rows = list(csv.reader(fh))
-    return rows[0], [dict(zip(rows[0], map(float, r))) for r in rows[1:]]
+    return rows[0], [dict(zip(rows[0], map(float, r), strict=False)) for r in rows[1:]]
 
 
 def test_csv_columns(tmp_path):

@@ -2,16 +2,13 @@
 from __future__ import annotations
 
 import math
-import shutil
 from pathlib import Path
 
 import pytest
+from support.vehicles import BASE, FT, LB, R_AIR, TWO_MOTORS, edit, write_vehicle
 
 from rocketperf import ConstantCD, ConstantThrust, DragProfile, InputError, ThrustCurve
 from rocketperf.io.config import PRESETS_DIR, RunConfig, list_presets, load_vehicle
-
-from support.vehicles import BASE, FT, LB, R_AIR, TWO_MOTORS, edit, write_vehicle
-
 
 # ----------------------------------------------------------------------------- presets
 

@@ -7,8 +7,19 @@ import numpy as np
 import pytest
 from support import stage
 
-from rocketperf import (ConstantCD, DragProfile, InputError, Launch, Planet, Settings, Site, Stage,
-                        ThrustCurve, Vehicle, simulate)
+from rocketperf import (
+    ConstantCD,
+    DragProfile,
+    InputError,
+    Launch,
+    Planet,
+    Settings,
+    Site,
+    Stage,
+    ThrustCurve,
+    Vehicle,
+    simulate,
+)
 
 
 @pytest.mark.parametrize("key,value", [("structure_mass", 0.0), ("structure_mass", -1.0),
@@ -38,20 +49,20 @@ def test_drag_table_empty_or_not_monotonic():
 
 @pytest.mark.parametrize("angle", [0.0, -5.0, 90.5, math.nan])
 def test_elevation_outside_0_90(angle):
-    with pytest.raises(InputError, match="launch.elevation"):
+    with pytest.raises(InputError, match=r"launch.elevation"):
         Launch(elevation=angle)
 
 
 def test_names_and_choices():
-    with pytest.raises(InputError, match="site.atmosphere.*thesis"):
+    with pytest.raises(InputError, match=r"site.atmosphere.*thesis"):
         Site(atmosphere="mars")
-    with pytest.raises(InputError, match="planet.gravity"):
+    with pytest.raises(InputError, match=r"planet.gravity"):
         Planet(gravity="flat")
-    with pytest.raises(InputError, match="simulation.method.*rk4"):
+    with pytest.raises(InputError, match=r"simulation.method.*rk4"):
         Settings(method="rk7")
-    with pytest.raises(InputError, match="simulation.until"):
+    with pytest.raises(InputError, match=r"simulation.until"):
         Settings(until="never")
-    with pytest.raises(InputError, match="site.temperature"):
+    with pytest.raises(InputError, match=r"site.temperature"):
         Site(temperature=-3.0)
     with pytest.raises(InputError, match="needs at least one stage"):
         Vehicle(stages=())

@@ -62,7 +62,7 @@ def test_multistage_no_gravity_no_drag_rocket_equation():
                              delay=0.0 if i == 0 else 2.0 * i) for i in range(n))
         v = Vehicle(name=f"{n}", stages=stages)
         dv = sum(s.isp * G0 * math.log(m0 / mf)
-                 for s, m0, mf in zip(stages, v.ignition_masses(), v.burnout_masses()))
+                 for s, m0, mf in zip(stages, v.ignition_masses(), v.burnout_masses(), strict=False))
         f = simulate(v, Site(), Launch(elevation=90.0), planet,
                      Settings(until="burnout", rtol=1e-12, atol=1e-12))
         assert f.final.speed == pytest.approx(dv, rel=1e-9)

@@ -131,7 +131,7 @@ def test_continuous_at_boundaries(zb):
     if zb == 86_000.0:  # above the top only the (held) temperature remains
         assert above[0] == pytest.approx(below[0], rel=1e-9)
         return
-    for left, right in zip(below, above):
+    for left, right in zip(below, above, strict=False):
         assert right == pytest.approx(left, rel=1e-9)
 
 

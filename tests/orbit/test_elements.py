@@ -19,8 +19,17 @@ import numpy as np
 import pytest
 
 from rocketperf import ConstantCD, ConstantThrust, Launch, Planet, Settings, Site, Stage, Vehicle, simulate
-from rocketperf.models.orbit import (ANG_MOM, ECC, ENERGY, PERIOD, R_APOGEE, R_PERIGEE, SMA, V_INERTIAL,
-                                     elements)
+from rocketperf.models.orbit import (
+    ANG_MOM,
+    ECC,
+    ENERGY,
+    PERIOD,
+    R_APOGEE,
+    R_PERIGEE,
+    SMA,
+    V_INERTIAL,
+    elements,
+)
 
 KM = 1e3
 MU = 398_600.0 * KM ** 3  # [C] [m^3/s^2]

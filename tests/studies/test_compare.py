@@ -14,8 +14,18 @@ import types
 import numpy as np
 import pytest
 
-from rocketperf import (ConstantCD, ConstantThrust, InputError, Launch, Planet, Settings, Site, Stage,
-                        Vehicle, simulate)
+from rocketperf import (
+    ConstantCD,
+    ConstantThrust,
+    InputError,
+    Launch,
+    Planet,
+    Settings,
+    Site,
+    Stage,
+    Vehicle,
+    simulate,
+)
 from rocketperf.cli import build_parser
 from rocketperf.cli import compare as compare_command
 from rocketperf.io.flightlog import FlightLog, read_log
@@ -73,12 +83,12 @@ def test_feet_header_comments_whitespace_from_files(flight, tmp_path):
     t, a = np.r_[pad, flight.time] + 7.0, np.r_[np.zeros_like(pad), flight.altitude]
     csv = tmp_path / "ft.csv"
     csv.write_text("# flight computer\nTime (s),Altitude (ft AGL)\n"
-                   + "".join(f"{float(x)!r},{float(y) / FT!r}\n" for x, y in zip(t, a)))
+                   + "".join(f"{float(x)!r},{float(y) / FT!r}\n" for x, y in zip(t, a, strict=False)))
     log = read_log(csv)
     assert log.units == "ft"
     _zero(compare_log(flight, log))
     txt = tmp_path / "ws.txt"
-    lines = [f"  {float(x)!r}   {float(y)!r}  \n" for x, y in zip(t, a)]
+    lines = [f"  {float(x)!r}   {float(y)!r}  \n" for x, y in zip(t, a, strict=False)]
     lines.insert(100, "# a comment among the data\n")
     txt.write_text("% whitespace log\n# t alt\n" + "".join(lines))
     _zero(compare_log(flight, read_log(txt)))
@@ -157,7 +167,7 @@ def test_liftoff_rule_on_constructed_signals():
 
 def test_command_json_table_and_plot(flight, tmp_path, capsys):
     log = tmp_path / "flight.csv"
-    log.write_text("time,altitude\n" + "".join(f"{float(x)!r},{float(y)!r}\n" for x, y in zip(flight.time + 2, flight.altitude)))
+    log.write_text("time,altitude\n" + "".join(f"{float(x)!r},{float(y)!r}\n" for x, y in zip(flight.time + 2, flight.altitude, strict=False)))
     cfg = types.SimpleNamespace(vehicle=VEHICLE, site=Site(), launch=Launch(), planet=Planet(), settings=DENSE)
     parser = build_parser()
     args = parser.parse_args(["compare", "errata-1", str(log), "--json", "--plot", str(tmp_path / "figs")])

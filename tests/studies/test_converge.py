@@ -7,6 +7,7 @@ the run (burnout is stepped onto).
 """
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import types
@@ -14,8 +15,19 @@ import types
 import numpy as np
 import pytest
 
-from rocketperf import (ConstantCD, ConstantThrust, DragProfile, InputError, Launch, Planet, Settings,
-                        Site, Stage, ThrustCurve, Vehicle)
+from rocketperf import (
+    ConstantCD,
+    ConstantThrust,
+    DragProfile,
+    InputError,
+    Launch,
+    Planet,
+    Settings,
+    Site,
+    Stage,
+    ThrustCurve,
+    Vehicle,
+)
 from rocketperf.cli import build_parser
 from rocketperf.cli import converge as converge_command
 from rocketperf.cli.converge import parse_steps
@@ -73,7 +85,7 @@ def test_observed_order_of_constructed_sequences():
 
 def test_default_steps_halve_from_one_second_to_a_millisecond():
     assert DEFAULT_STEPS[0] == 1.0
-    assert all(a / b == 2.0 for a, b in zip(DEFAULT_STEPS, DEFAULT_STEPS[1:]))
+    assert all(a / b == 2.0 for a, b in itertools.pairwise(DEFAULT_STEPS))
     assert DEFAULT_STEPS[-1] == 2.0 ** -10  # 0.977 ms
     assert parse_steps("1:0.001") == list(DEFAULT_STEPS)
     assert parse_steps("0.2:0.025") == [0.2, 0.1, 0.05, 0.025]
@@ -90,7 +102,7 @@ def test_rows_differences_and_json():
         f = simulate(SMOOTH, SMOOTH_SITE, Launch(), Planet(), Settings(method="rk4", step=hs[i]))
         assert r.apogee == f.apogee.altitude and r.apogee_time == f.apogee.time
         assert r.final["time"] == f.final.time and r.final["speed"] == f.final.speed
-    for a, b in zip(conv.rows, conv.rows[1:]):
+    for a, b in zip(conv.rows, conv.rows[1:], strict=False):
         assert a.difference == a.apogee - b.apogee
     last = conv.rows[-1]
     assert last.difference is None and last.observed_order is None and conv.rows[-2].observed_order is None

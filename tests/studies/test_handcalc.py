@@ -14,8 +14,19 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from rocketperf import (ConstantCD, ConstantThrust, InputError, Launch, Planet, Settings, Site, Stage,
-                        ThrustCurve, Vehicle, simulate)
+from rocketperf import (
+    ConstantCD,
+    ConstantThrust,
+    InputError,
+    Launch,
+    Planet,
+    Settings,
+    Site,
+    Stage,
+    ThrustCurve,
+    Vehicle,
+    simulate,
+)
 from rocketperf.cli import build_parser
 from rocketperf.cli import handcalc as handcalc_command
 from rocketperf.studies import Burn, hand_calculation, n_stage_estimate
@@ -62,7 +73,7 @@ HAND_FREE = [(4.3663639, 165.2825657, 352.686982), (8.7327277, 443.6744406, 1662
 
 def _check_stages(stages, hand):
     assert [s.stage for s in stages] == [1, 2, 3]
-    for s, (t, v, h) in zip(stages, hand):
+    for s, (t, v, h) in zip(stages, hand, strict=False):
         assert s.burnout_time == pytest.approx(t, rel=1e-7)
         assert s.burnout_speed == pytest.approx(v, rel=1e-8)
         assert s.burnout_altitude == pytest.approx(h, rel=1e-8)
