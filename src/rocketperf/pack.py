@@ -109,13 +109,14 @@ def pack(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings:
     return Packed(P=P, S=S, CT=_cat([c[0] for c in curves]), CF=_cat([c[1] for c in curves]),
                   DM=_cat([t[0] for t in tables]), DOFF=_cat([t[1] for t in tables]),
                   DON=_cat([t[2] for t in tables]), LAY=LAY, warnings=tuple(warn),
-                  v_max=_speed_bound(vehicle, site, planet, start))
+                  v_max=_speed_bound(vehicle, masses, site, planet, start))
 
 
-def _speed_bound(vehicle: Vehicle, site: Site, planet: Planet, start: InFlight | None) -> float:
-    """[m/s] :attr:`Packed.v_max`."""
+def _speed_bound(vehicle: Vehicle, masses: list[float], site: Site, planet: Planet,
+                 start: InFlight | None) -> float:
+    """[m/s] :attr:`Packed.v_max`; ``masses`` are the stages' ignition masses."""
     ideal = sum(st.isp * planet.g0 * math.log(m / (m - st.propellant_mass))
-                for st, m in zip(vehicle.stages, vehicle.ignition_masses(), strict=True))
+                for st, m in zip(vehicle.stages, masses, strict=True))
     r = planet.radius + site.altitude
     escape = math.sqrt(2.0 * planet.mu / r)
     return 2.0 * (ideal + escape + abs(planet.rotation_rate) * r + (start.speed if start else 0.0))
