@@ -128,11 +128,13 @@ def test_a_replaced_file_keeps_its_permissions(tmp_path):
 def test_a_fifo_is_written_through(tmp_path):
     fifo = tmp_path / "pipe"
     os.mkfifo(fifo)
-    reader = subprocess.Popen(["cat", str(fifo)], stdout=subprocess.PIPE, text=True)
-    run = cli("fly", "rrc-2018", "--csv", str(fifo))
-    out, _ = reader.communicate(timeout=60)
+    copy = tmp_path / "copy.csv"  # cat writes to a file: a pipe back to us would fill and block both
+    with copy.open("wb") as sink:
+        reader = subprocess.Popen(["cat", str(fifo)], stdout=sink)
+        run = cli("fly", "rrc-2018", "--csv", str(fifo))
+        reader.wait(timeout=60)
     assert run.returncode == 0, run.stderr
-    assert stat.S_ISFIFO(fifo.stat().st_mode) and out.startswith("time_s,")
+    assert stat.S_ISFIFO(fifo.stat().st_mode) and copy.read_text().startswith("time_s,")
 
 
 # ----------------------------------------------------------------------------- errors after the run

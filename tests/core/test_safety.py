@@ -67,14 +67,13 @@ def test_a_divergent_fixed_step_run_is_an_error():
     assert err.value.kind == sim.DIVERGED_KIND
 
 
-def test_the_record_stays_bounded(monkeypatch):
-    """A run of 80,000 steps kept in at most MAX_RECORD points, every other one dropped when full;
+def test_the_record_stays_bounded():
+    """A run of 80,000 steps kept in at most max_points points, every other one dropped when full;
     the events (not decimated) are those of the same run with the whole record."""
     v = Vehicle(name="v", stages=(stage(cd=0.3),))
-    run = (v, Site(), Launch(elevation=90.0), Planet(), Settings(method="rk4", step=1e-3))
-    whole = simulate(*run)
-    monkeypatch.setattr(sim, "MAX_RECORD", 1000)
-    short = simulate(*run)
+    run = (v, Site(), Launch(elevation=90.0), Planet())
+    whole = simulate(*run, Settings(method="rk4", step=1e-3))
+    short = simulate(*run, Settings(method="rk4", step=1e-3, max_points=1000))
     assert len(whole.time) > 50_000 and 500 <= len(short.time) <= 1000
     assert np.all(np.diff(short.time) > 0) and short.time[0] == 0.0
     assert [(e.kind, e.time, e.altitude) for e in short.events] == \

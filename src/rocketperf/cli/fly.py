@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
 from pathlib import Path
 
 from rocketperf.cli._common import (
@@ -18,11 +17,7 @@ from rocketperf.cli._common import (
     vehicle_parent,
     warn,
 )
-from rocketperf.report import DISPLAY, flight_csv, human_report
-
-#: [s] largest step of ``fly --csv/--plot`` unless --max-step is given: a time series fine
-#: enough to plot (the adaptive steps alone may be tens of seconds apart).
-OUTPUT_STEP = 0.1
+from rocketperf.report import CSV_SETS, DISPLAY, flight_csv, human_report
 
 
 def _arguments(parser: argparse.ArgumentParser) -> None:
@@ -30,6 +25,9 @@ def _arguments(parser: argparse.ArgumentParser) -> None:
     out.add_argument("--csv", type=Path, metavar="PATH",
                      help="write the time series as CSV ('-': standard output; the summary then goes "
                           "to standard error)")
+    out.add_argument("--columns", choices=list(CSV_SETS), default="standard",
+                     help="CSV columns: standard (the 14 of docs/cli.md) or all (adds the 3-D track: "
+                          "crossrange, east, north, latitude, longitude, heading, air speed, wind)")
     out.add_argument("--units", choices=list(DISPLAY), default="si",
                      help="units of the readable summary (JSON and CSV are always SI)")
 
@@ -38,13 +36,11 @@ def run(args: argparse.Namespace) -> int:
     """Fly a vehicle and print its events, apogee and maxima."""
     cfg = load_run(args)
     outputs = declare_outputs(args, cfg, files=["csv"], folders=["plot"])
-    if (args.csv is not None or args.plot is not None) and args.max_step is None:
-        cfg = dataclasses.replace(cfg, settings=dataclasses.replace(cfg.settings, max_step=OUTPUT_STEP))
     flight = fly_run(cfg)
     warn(flight.warnings)
     notes = []
     if args.csv is not None:
-        outputs.put(args.csv, "--csv", flight_csv(flight))
+        outputs.put(args.csv, "--csv", flight_csv(flight, args.columns))
         notes.append(f"time series written to {'standard output' if str(args.csv) == '-' else args.csv}")
     if args.plot is not None:
         from rocketperf.plots import plot_flight, plot_trajectory_curved  # matplotlib only now

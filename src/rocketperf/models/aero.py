@@ -2,12 +2,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from rocketperf._jit import jit_inline
 from rocketperf.errors import InputError
 from rocketperf.models._checks import non_negative
+from rocketperf.models._tables import table_value, uniform_step
 from rocketperf.models.limits import implausible_at, plausible
 
 
@@ -42,6 +44,11 @@ class DragProfile:
         object.__setattr__(self, "cd", off)
         object.__setattr__(self, "cd_power_on", on)
 
+    @cached_property
+    def mach_step(self) -> float:
+        """The Mach spacing of evenly spaced rows, else 0 (:func:`uniform_step`; computed once)."""
+        return uniform_step(self.mach)
+
 
 @dataclass(frozen=True, kw_only=True)
 class ConstantCD:
@@ -57,36 +64,14 @@ Aero = DragProfile | ConstantCD
 
 
 @jit_inline
-def table_cd(mach: float, machs: np.ndarray, cds: np.ndarray, start: int, n: int,
-             step: float) -> float:
-    """CD at ``mach`` from rows ``start:start+n``: linear between rows, ends held (ERRATA drag.m).
+def table_cd(mach: float, data: np.ndarray, x0: int, y0: int, n: int, step: float) -> float:
+    """CD at ``mach`` from a table of ``n`` rows in ``data`` (Mach at ``x0``, CD at ``y0``):
+    linear between rows, ends held (ERRATA drag.m).
 
     ``step`` > 0 says the rows are evenly spaced by ``step`` in Mach (found by
     :func:`uniform_step`): the row is then found by division, not by search.
     """
-    if mach <= machs[start]:
-        return float(cds[start])
-    last = start + n - 1
-    if mach >= machs[last]:
-        return float(cds[last])
-    if step > 0.0:
-        lo = min(start + int((mach - machs[start]) / step), last - 1)
-        w = (mach - machs[lo]) / (machs[lo + 1] - machs[lo])
-        return float(cds[lo] + w * (cds[lo + 1] - cds[lo]))
-    lo, hi = start, last
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if machs[mid] <= mach:
-            lo = mid
-        else:
-            hi = mid
-    w = (mach - machs[lo]) / (machs[hi] - machs[lo])
-    return float(cds[lo] + w * (cds[hi] - cds[lo]))
+    return table_value(mach, data, x0, y0, n, step)
 
 
-def uniform_step(mach: np.ndarray) -> float:
-    """The Mach spacing when the rows are evenly spaced (to 1e-9 relative), else 0."""
-    if len(mach) < 3:
-        return 0.0
-    d = np.diff(mach)
-    return float(d[0]) if np.all(np.abs(d - d[0]) <= 1e-9 * d[0]) else 0.0
+__all__ = ["Aero", "ConstantCD", "DragProfile", "table_cd", "uniform_step"]

@@ -61,7 +61,7 @@ LIMITS: dict[str, Limit] = {
     "distance": Limit(-1e9, 1e9, "m"),  # downrange of a start in flight
     "speed": Limit(0.0, 1e6, "m/s"),  # speed of a start in flight
     # planet
-    "planet radius": Limit(1.0, 1e9, "m"),
+    "planet radius": Limit(1.0, 1e13, "m"),  # 1e12 m: a flat planet (the wind's Galilean check)
     "g0": Limit(1e-3, 1e3, "m/s^2"),
     "rotation rate": Limit(-1.0, 1.0, "rad/s"),
     # flight-computer logs
