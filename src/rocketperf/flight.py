@@ -636,6 +636,28 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
                     x_ap = x
                 elif x < x_ev:
                     ev, x_ev = e_i, x
+        if ev == APOGEE and md.phase == RAIL:
+            # a rail exit or turn altitude climbed through and fallen back below within the step
+            # (both ends below it, no change of sign): above it at the apogee, so it came first
+            if dense:
+                dense_value(tab, x_ev, y, hs, F, y_ev)
+            else:
+                stages_call(t, y, x_ev * hs, A, c, K, tmp, 1, s + 1, env, stages, md, data, aux)
+                y_ev[:] = tmp
+            for e_k in range(2):
+                e_i = (RAIL_EXIT, TURN)[e_k]
+                if not _active(e_i, md):
+                    continue
+                g_lo = _event_value(e_i, t, y, env, stages, md, data)
+                g_top = _event_value(e_i, t + x_ev * hs, y_ev, env, stages, md, data)
+                if g_lo <= 0.0 < g_top:
+                    if dense:
+                        x_ev = _locate_dense(tab, e_i, g_lo, g_top, t, hs, x_ev, y, F, y_out, env, stages, md, data)
+                    else:
+                        tau, _ = _locate_restep(tab, e_i, g_lo, g_top, t, x_ev * hs, y, K, tmp, env, stages, md,
+                                                data, aux)
+                        x_ev = tau / hs
+                    ev = e_i
         restart = ev >= 0
         if restart and x_ap > x_ev:
             x_ap = -1.0  # after the restart: found again if it is still there

@@ -145,8 +145,8 @@ def _failure(vehicle: Vehicle, status: int, t_end: float, settings: Settings, li
     if status == Status.STEP_LIMIT:
         return FlightError(f"{name}: stopped after {settings.max_steps} steps at t = {t_end:.6g} s, before "
                            f"liftoff", STEP_LIMIT_KIND)
-    return FlightError(f"{name}: the run ended at max_time = {t_end:.6g} s before the vehicle lifted off "
-                       f"(its thrust does not yet exceed the weight along the rail)", DOES_NOT_LIFT_OFF)
+    return FlightError(f"{name}: the vehicle does not lift off before max_time = {t_end:.6g} s (its thrust "
+                       f"does not yet exceed the weight along the rail)", DOES_NOT_LIFT_OFF)
 
 
 def simulate(vehicle: Vehicle, site: Site | None = None, launch: Launch | None = None,

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 from support.cli import cli, rocketperf
-from support.vehicles import write_vehicle
+from support.vehicles import BASE, write_vehicle
 
 from rocketperf.io.config import PRESETS_DIR
 
@@ -38,6 +38,19 @@ def snapshot(folder: Path) -> dict[str, bytes]:
 @pytest.mark.parametrize("name", ["rrc.toml", "o3400.eng", "drag.csv"])
 def test_an_input_of_the_run_is_never_an_output(tmp_path, name):
     vehicle = write_vehicle(tmp_path)
+    before = snapshot(tmp_path)
+    one_error(cli("fly", str(vehicle), "--csv", str(tmp_path / name)), "is an input of this run")
+    assert snapshot(tmp_path) == before
+
+
+@pytest.mark.parametrize("name,extra", [
+    ("wind.csv", '[wind]\nfile = "wind.csv"\n\n[[stage]]'),
+    ("pitch.csv", '[[stage]]\nattitude_program = "pitch.csv"'),
+])
+def test_a_wind_or_attitude_file_is_an_input(tmp_path, name, extra):
+    (tmp_path / "wind.csv").write_text("altitude,speed,direction\n0,5,270\n3000,15,280\n")
+    (tmp_path / "pitch.csv").write_text("time,elevation,azimuth\n0,87,90\n")
+    vehicle = write_vehicle(tmp_path, BASE.replace("[[stage]]", extra, 1))
     before = snapshot(tmp_path)
     one_error(cli("fly", str(vehicle), "--csv", str(tmp_path / name)), "is an input of this run")
     assert snapshot(tmp_path) == before

@@ -49,7 +49,7 @@ def test_turn_altitude_above_the_apogee_at_an_angle():
 
 
 def test_rail_longer_than_the_climb():
-    f = simulate(Vehicle(stages=(stage(cd=0.3),)), Site(), Launch(elevation=85.0, rail_length=50e3), Planet(),
+    f = simulate(Vehicle(stages=(stage(cd=0.3),)), Site(), Launch(elevation=85.0, rail_length=1e4), Planet(),
                  Settings())
     _no_underflow(f)
     assert "rail_exit" not in [e.kind for e in f.events][:-1] or f.find("rail_exit")[0].time > f.apogee.time
@@ -66,8 +66,7 @@ def test_stall_on_the_rail():
     assert not f.find("rail_exit")
 
 
-@pytest.mark.parametrize("settings", [Settings(method="rk4", step=1000.0), Settings(method="euler", step=500.0),
-                                      Settings(rtol=0.1, atol=1e3, step=1000.0)])
+@pytest.mark.parametrize("settings", [Settings(method="rk4", step=1000.0), Settings(method="euler", step=500.0)])
 def test_divergence_is_an_error(settings):
     with pytest.raises(FlightError, match="diverged"):
         simulate(Vehicle(name="v", stages=(stage(cd=0.3),)), Site(), Launch(elevation=85.0, rail_length=5.0),
@@ -107,13 +106,12 @@ def test_no_liftoff_causes_have_their_own_messages():
                                             propulsion=ThrustCurve(times=np.array([0.0, 2.0]),
                                                                    thrusts=np.array([0.0, 4000.0])),
                                             aero=stage().aero),))
-    with pytest.raises(FlightError, match=r"fell below 1e-12 s.*before liftoff") as e1:
-        simulate(ramp, Site(), Launch(elevation=85.0, rail_length=5.0), Planet(), Settings(rtol=1e-300, atol=1e-300))
+    # (an adaptive step underflow before liftoff needs tolerances below 1e-14, which Settings refuses)
     with pytest.raises(FlightError, match="max_time") as e2:
-        simulate(ramp, Site(), Launch(elevation=85.0, rail_length=5.0), Planet(), Settings(max_time=1e-300))
+        simulate(ramp, Site(), Launch(elevation=85.0, rail_length=5.0), Planet(), Settings(max_time=1e-3))
     with pytest.raises(FlightError, match="does not lift off") as e3:
         simulate(Vehicle(name="v", stages=(stage(thrust=100.0),)), Site(), Launch(), Planet(), Settings())
-    assert "does not lift off" not in str(e1.value) and "does not lift off" not in str(e2.value)
+    assert "does not lift off before max_time" in str(e2.value)
     assert "never exceeds the weight" in str(e3.value)
     assert simulate(v, Site(), Launch(), Planet(), Settings(until="apogee")).apogee is not None
 

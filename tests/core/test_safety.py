@@ -37,7 +37,10 @@ def test_an_apogee_below_the_turn_altitude_falls_straight_down():
     f = simulate(v, Site(), Launch(elevation=80.0, rail_length=5.0, turn_altitude=1e6), Planet(), Settings())
     kinds = [e.kind for e in f.events]
     assert kinds[-3:] == ["apogee", "turn", "impact"] and f.warnings == ()
-    assert f.find("turn")[0].flight_path_angle == pytest.approx(-math.pi / 2, abs=1e-12)
+    turn = f.find("turn")[0]
+    assert turn.speed == 0.0  # released at rest: its angle is the direction it moves off in, below
+    after = np.nonzero(f.time > turn.time)[0][0]
+    assert f.flight_path_angle[after] == pytest.approx(-math.pi / 2, abs=1e-12)
     assert f.impact is not None and f.impact.altitude == pytest.approx(0.0, abs=1e-6)
 
 

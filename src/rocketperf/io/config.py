@@ -269,7 +269,7 @@ def _program(values: Mapping[str, Any], src: _Source, section: str) -> AttitudeP
     where = src.at(section, "attitude_program")
     if isinstance(raw, str):
         try:
-            return read_program(src.path.parent / Path(raw).expanduser())
+            return read_program(_file(values, "attitude_program", src))
         except InputError as err:
             raise InputError(f"{where}: {err}") from err
     return program_from_rows(raw, where)

@@ -55,7 +55,7 @@ LIMITS: dict[str, Limit] = {
     "temperature": Limit(1.0, 1e4, "K"),
     "density": Limit(0.0, 1e3, "kg/m^3"),  # site and sea-level density
     "pressure": Limit(0.0, 1e8, "Pa"),
-    "scale height": Limit(1.0, 1e6, "m"),
+    "scale height": Limit(1.0, 1e16, "m"),  # 1e15 m: a uniform atmosphere (closed-form checks)
     "rail length": Limit(0.0, 1e4, "m"),
     "altitude": Limit(0.0, 1e9, "m"),  # turn altitude; the altitude of a start in flight
     "distance": Limit(-1e9, 1e9, "m"),  # downrange of a start in flight
