@@ -1,54 +1,74 @@
-"""Compare every preset's ``fly --json`` with the saved 2-D baseline (benchmarks/baseline-2d/).
+"""Compare ``rocketperf fly PRESET --json`` with the 2-D core's saved output (benchmarks/baseline-2d).
 
-The baseline was written by the 2-D core at commit 07bf68d for four settings a preset:
-the defaults, tight tolerances (1e-11), RK45, and RK4 at 0.01 s.  A change of the core (the
-3-D core of issue 10 must reproduce the planar case) is judged by the largest relative
-difference of any number in the summaries:
+    python benchmarks/compare_baseline.py [--variant default|tight|rk45|rk4]
 
-    python benchmarks/compare_baseline.py
+Prints, for every preset, the largest relative difference of each group of numbers (events'
+times and states, apogee, maxima, orbit), and the worst entry.  The baseline is what commit
+07bf68d (the last 2-D core) printed; ``tight`` is rtol = atol = 1e-11, ``rk4`` a fixed 0.01 s step.
 """
 from __future__ import annotations
 
+import argparse
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
-from typing import Any
 
-BASELINE = Path(__file__).resolve().parent / "baseline-2d"
-PRESETS = ("rrc-2018", "rrc-2018-satp", "two-stage", "three-stage", "small-launcher")
-VARIANTS = {"": [], ".tight": ["--rtol", "1e-11", "--atol", "1e-11"], ".rk45": ["--method", "rk45"],
-            ".rk4": ["--method", "rk4", "--step", "0.01"]}
-
-
-def differences(old: Any, new: Any, path: str = "") -> list[tuple[str, float | str]]:
-    """(where, relative difference) of every number, (where, "differs") of anything else."""
-    if isinstance(old, dict) and isinstance(new, dict):
-        return [d for k in old for d in differences(old[k], new.get(k), f"{path}.{k}")]
-    if isinstance(old, list) and isinstance(new, list) and len(old) == len(new):
-        return [d for i, (a, b) in enumerate(zip(old, new, strict=True)) for d in differences(a, b, f"{path}[{i}]")]
-    if isinstance(old, float) and isinstance(new, float):
-        return [] if old == new else [(path, abs(old - new) / max(abs(old), 1e-300))]
-    return [] if old == new else [(path, "differs")]
+HERE = Path(__file__).resolve().parent / "baseline-2d"
+PRESETS = ("rrc-2018", "rrc-2018-satp", "small-launcher", "three-stage", "two-stage")
+ARGS = {"default": [], "tight": ["--rtol", "1e-11", "--atol", "1e-11"], "rk45": ["--method", "rk45"],
+        "rk4": ["--method", "rk4", "--step", "0.01"]}
 
 
-def main() -> int:
-    worst = 0.0
-    for preset in PRESETS:
-        for suffix, options in VARIANTS.items():
-            old = json.loads((BASELINE / f"{preset}{suffix}.json").read_text())
-            run = subprocess.run([sys.executable, "-m", "rocketperf", "fly", preset, "--json", *options],
-                                 capture_output=True, text=True, check=True)
-            diffs = differences(old, json.loads(run.stdout))
-            numbers = [d for _, d in diffs if isinstance(d, float)]
-            other = [w for w, d in diffs if not isinstance(d, float)]
-            largest = max(numbers, default=0.0)
-            worst = max(worst, largest)
-            print(f"{preset + suffix:<26} {len(numbers):4d} numbers differ, largest {largest:.2e}"
-                  + (f"; also {', '.join(other[:3])}" if other else ""))
-    print(f"largest relative difference: {worst:.2e}")
-    return 0
+def flat(d: object, prefix: str = "") -> dict[str, float]:
+    out: dict[str, float] = {}
+    if isinstance(d, dict):
+        for k, v in d.items():
+            out.update(flat(v, f"{prefix}.{k}" if prefix else k))
+    elif isinstance(d, list):
+        for i, v in enumerate(d):
+            out.update(flat(v, f"{prefix}[{i}]"))
+    elif isinstance(d, (int, float)) and not isinstance(d, bool):
+        out[prefix] = float(d)
+    return out
+
+
+def rel(a: float, b: float, scale: float) -> float:
+    if a == b:
+        return 0.0
+    return abs(a - b) / max(abs(b), scale)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--variant", choices=list(ARGS), default="default")
+    opts = ap.parse_args()
+    suffix = "" if opts.variant == "default" else f".{opts.variant}"
+    for p in PRESETS:
+        old = json.loads((HERE / f"{p}{suffix}.json").read_text())
+        run = subprocess.run([sys.executable, "-m", "rocketperf", "fly", p, "--json", *ARGS[opts.variant]],
+                             capture_output=True, text=True, check=True)
+        new = json.loads(run.stdout)
+        kinds_old = [e["kind"] for e in old["events"]]
+        kinds_new = [e["kind"] for e in new["events"]]
+        fo, fn = flat({k: old[k] for k in old if k != "warnings"}), flat({k: new[k] for k in old if k != "warnings"})
+        worst: dict[str, tuple[float, str, float, float]] = {}
+        for k, b in fo.items():
+            if k not in fn or math.isnan(b):
+                continue
+            a = fn[k]
+            leaf = k.rsplit(".", 1)[-1]
+            # altitudes and ranges against a metre, angles against a degree, times against a second
+            scale = {"flight_path_angle": 1.0, "time": 1.0}.get(leaf, 1.0)
+            group = k.split("[")[0].split(".")[0]
+            r = rel(a, b, scale)
+            if group not in worst or r > worst[group][0]:
+                worst[group] = (r, k, b, a)
+        print(f"## {p} ({opts.variant})  events {'same' if kinds_old == kinds_new else 'DIFFER'}: {' '.join(kinds_new)}")
+        for g, (r, k, b, a) in sorted(worst.items()):
+            print(f"   {g:22s} max rel diff {r:9.2e}   at {k}: {b:.10g} -> {a:.10g}")
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    main()
