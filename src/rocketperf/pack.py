@@ -1,122 +1,218 @@
-"""Pack the models into the flat arrays of the compiled core (see :mod:`rocketperf.dynamics`)."""
+"""Pack the models into the named data of the compiled core (see :mod:`rocketperf.dynamics`)."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+import struct
+import threading
+from typing import Any, NamedTuple
 
 import numpy as np
+from numba.core import config as numba_config
 
-from rocketperf import dynamics as d
-from rocketperf.models.aero import uniform_step
+from rocketperf._jit import CHECK_SIGNALS, CLEAR_ERROR
+from rocketperf.dynamics import ENV, N_STATE, N_STATE_BODY, STAGE
+from rocketperf.integrate.stepper import Tab, get_tab
+from rocketperf.integrate.tableaux import get_method
 from rocketperf.models.atmosphere import ATMOSPHERES, thesis_layers
+from rocketperf.models.attitude import ATTITUDES, WEATHERCOCK
+from rocketperf.models.frame import Frame, pad_axes, prime_meridian
 from rocketperf.models.gravity import GRAVITY_MODELS
 from rocketperf.models.site import InFlight, Launch, Planet, Site
 from rocketperf.models.vehicle import Stage, Vehicle, stage_drag, stage_thrust
 from rocketperf.settings import Settings, Until
 
+#: [m/s] added to the divergence limit (docs/model.md): a state faster than ten times all the
+#: speed the run can get (start, propulsion, wind, a fall from infinity, the frame's rotation)
+#: plus this is not a flight but a diverged integration.
+V_LIMIT_MARGIN = 1000.0
 
-@dataclass(frozen=True)
-class Packed:
-    """The arrays of one run, and the warnings found while building them."""
+#: The fields of :data:`rocketperf.dynamics.ENV` as a named tuple of Python numbers.
+_ENV_FIELDS: list[str] = list(ENV.names or ())
+#: The record's bytes as ``struct`` packs them (the dtype is packed, without padding): an ENV
+#: record from 70 numbers in 2 us, where numpy's conversion of a tuple takes 10 times longer.
+_ENV_STRUCT = struct.Struct("=" + "".join({"f": "d", "i": "q", "b": "?"}[ENV[n].kind] for n in _ENV_FIELDS))
+assert _ENV_STRUCT.size == ENV.itemsize
 
-    P: np.ndarray
-    S: np.ndarray
-    CT: np.ndarray
-    CF: np.ndarray
-    DM: np.ndarray
-    DOFF: np.ndarray
-    DON: np.ndarray
-    LAY: np.ndarray
+
+class PackInfo(NamedTuple):
+    """The few numbers of :data:`rocketperf.dynamics.ENV` that Python reads back (SI, radians)."""
+
+    radius: float
+    mu: float
+    r_site: float
+    elev: float
+    v_limit: float
+    min_perigee: float
+    pmx: float
+    pmy: float
+    pmz: float
+
+
+class Packed(NamedTuple):
+    """What the core takes for one run, and the warnings found while building it."""
+
+    env: np.ndarray  # one record of dynamics.ENV (for the core)
+    frame: Frame  # where the pad frame is
+    values: PackInfo  # what Python reads back of env
+    tab: Tab
+    stages: np.ndarray  # records of dynamics.STAGE
+    data: np.ndarray  # every table of the run, flat
     warnings: tuple[str, ...]
-    #: [m/s] a speed no flight of this vehicle can reach: twice the sum of the stages' ideal
-    #: delta-v (Tsiolkovsky with all the propellant), the escape speed from the site, the start
-    #: speed and the ground's rotation.  A faster state means the integration diverged.
-    v_max: float = math.inf
+    delta_v: float  # [m/s] the vehicle's ideal (Tsiolkovsky) speed change
 
 
 def _label(i: int, stage: Stage) -> str:
     return f"stage {i + 1}" + (f" ({stage.name})" if stage.name else "")
 
 
-def _propulsion(i: int, st: Stage, m_ign: float, g0: float, row: np.ndarray,
-                curves: list[tuple[np.ndarray, np.ndarray]], warn: list[str]) -> None:
+class _Tables:
+    """The run's tables, appended to one flat array."""
+
+    def __init__(self) -> None:
+        self.parts: list[np.ndarray] = []
+        self.size = 0
+
+    def add(self, *columns: np.ndarray) -> int:
+        """Append the columns (of equal length) one after another; the offset of the first."""
+        at = self.size
+        for c in columns:
+            a = np.asarray(c, dtype=np.float64)
+            self.parts.append(a)
+            self.size += len(a)
+        return at
+
+    def array(self) -> np.ndarray:
+        return np.concatenate(self.parts) if self.parts else np.zeros(1)
+
+
+def _stage_row(i: int, st: Stage, m_ign: float, g0: float, tables: _Tables,
+               warn: list[str]) -> tuple[tuple[float | int, ...], float]:
+    """Stage ``i``'s record (the fields of :data:`STAGE`, in order) and its ideal speed change [m/s]."""
     th = stage_thrust(st, m_ign, g0)
-    row[d.S_TBURN] = th.burn_time
+    cv0 = cvn = dr0 = drn = ap0 = apn = 0
+    thrust = cd = drstep = 0.0
     if th.times is not None and th.forces is not None:  # a thrust curve
-        row[d.S_CV0] = sum(len(c[0]) for c in curves)
-        row[d.S_CVN] = len(th.times)
-        curves.append((th.times, th.forces))
+        cv0, cvn = tables.add(th.times, th.forces), len(th.times)
         burnt = th.curve_propellant
         if abs(burnt - st.propellant_mass) > 0.01 * st.propellant_mass:
             ends = "the propellant runs out first" if burnt > st.propellant_mass else "the curve ends first"
             warn.append(f"{_label(i, st)}: the thrust curve burns {burnt:.4g} kg at Isp {st.isp:g} s "
                         f"but propellant_mass is {st.propellant_mass:.4g} kg; {ends} "
-                        f"(burnout at {row[d.S_TBURN]:.4g} s)")
-        return
-    row[d.S_THRUST] = th.thrust
-
-
-def _aero(st: Stage, row: np.ndarray, tables: list[tuple[np.ndarray, np.ndarray, np.ndarray]]) -> None:
+                        f"(burnout at {th.burn_time:.4g} s)")
+    else:
+        thrust = th.thrust
     dr = stage_drag(st)
     if dr.mach is None:  # a constant CD
-        row[d.S_CD] = dr.cd_off
-        return
-    row[d.S_DR0] = sum(len(t[0]) for t in tables)
-    row[d.S_DRN] = len(dr.mach)
-    row[d.S_DRSTEP] = uniform_step(dr.mach)
-    tables.append((dr.mach, np.asarray(dr.cd_off), np.asarray(dr.cd_on)))
+        cd = float(dr.cd_off)
+    else:
+        dr0, drn, drstep = tables.add(dr.mach, np.asarray(dr.cd_off), np.asarray(dr.cd_on)), len(dr.mach), dr.mach_step
+    prog = st.attitude_program
+    if prog is not None:
+        ap0, apn = tables.add(prog.time, np.radians(prog.elevation), np.radians(prog.azimuth)), len(prog.time)
+    burnt_mass = min(th.burnt, st.propellant_mass)
+    dv = st.isp * g0 * math.log(m_ign / (m_ign - burnt_mass)) if burnt_mass > 0 else 0.0
+    row = (st.isp, st.area, m_ign, thrust, th.burn_time, st.ignition_delay, cd, cv0, cvn, dr0, drn, drstep, ap0, apn)
+    return row, dv
 
 
-def _cat(parts: list[np.ndarray]) -> np.ndarray:
-    return np.concatenate(parts) if parts else np.zeros(1)
+def start_state(start: InFlight, r_site: float, latitude: float, azimuth: float) -> tuple[float, ...]:
+    """Position relative to the pad and ground velocity (pad frame) of a start in flight.
+
+    The start is ``downrange`` along the launch plane and ``crossrange`` to its right, over the
+    ground at the site's radius; its velocity has the flight-path angle and the heading given
+    (by default along the launch plane, the thesis's flight).
+    """
+    th, ph = start.downrange / r_site, start.crossrange / r_site
+    u = np.array([math.cos(ph) * math.cos(th), math.cos(ph) * math.sin(th), -math.sin(ph)])
+    r = (r_site + start.altitude) * u
+    if start.heading is None:
+        hor = np.cross([0.0, 0.0, 1.0], u)
+    else:
+        ax = pad_axes(latitude, azimuth)
+        east = np.cross(ax.pole, u)
+        if np.linalg.norm(east) < 1e-12:
+            east = np.asarray(ax.east) - (u @ np.asarray(ax.east)) * u
+        east /= np.linalg.norm(east)
+        north = np.cross(u, east)
+        psi = math.radians(start.heading)
+        hor = math.sin(psi) * east + math.cos(psi) * north
+    hor = hor / np.linalg.norm(hor)
+    g = math.radians(start.flight_path_angle)
+    v = start.speed * (math.cos(g) * hor + math.sin(g) * u)
+    return (float(r[0] - r_site), float(r[1]), float(r[2]), float(v[0]), float(v[1]), float(v[2]))
 
 
 def pack(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings: Settings,
          start: InFlight | None = None) -> Packed:
-    """Build the core's arrays for one run."""
+    """Build the core's named data for one run."""
     warn: list[str] = []
     g0 = planet.g0
     masses = vehicle.ignition_masses()
-    S = np.zeros((len(vehicle.stages), d.S_SIZE))
-    curves: list[tuple[np.ndarray, np.ndarray]] = []
-    tables: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+    tables = _Tables()
+    dv = 0.0
+    rows = []
     for i, (st, m_ign) in enumerate(zip(vehicle.stages, masses, strict=True)):
-        row = S[i]
-        row[d.S_ISP], row[d.S_AREA], row[d.S_M0] = st.isp, st.area, m_ign
-        row[d.S_DELAY] = st.ignition_delay
-        _propulsion(i, st, m_ign, g0, row, curves, warn)
-        _aero(st, row, tables)
-    P = np.zeros(d.P_SIZE)
-    P[d.P_RADIUS], P[d.P_G0], P[d.P_GRAV] = planet.radius, g0, GRAVITY_MODELS[planet.gravity]
-    P[d.P_SITE_ALT] = site.altitude
-    elev = math.radians(launch.elevation)
-    P[d.P_ELEV], P[d.P_RAIL_H] = elev, launch.rail_length * math.sin(elev)
-    P[d.P_TURN], P[d.P_KICK] = launch.turn_altitude, math.radians(launch.pitchover)
-    P[d.P_ATM] = ATMOSPHERES[site.atmosphere]
-    P[d.P_RHO0], P[d.P_HSCALE], P[d.P_TCONST] = site.sea_level_density, site.scale_height, site.temperature
-    P[d.P_TMAX], P[d.P_UNTIL], P[d.P_MINPERI] = settings.max_time, Until[settings.until.upper()], settings.min_perigee
-    P[d.P_MU] = planet.mu
-    lat, az = math.radians(site.latitude), math.radians(launch.azimuth)
-    P[d.P_VROT_IN] = planet.rotation_rate * math.cos(lat) * math.sin(az)
-    P[d.P_VROT_CROSS] = planet.rotation_rate * math.cos(lat) * math.cos(az)
-    if start is not None:
-        P[d.P_START], P[d.P_V0], P[d.P_GAM0] = 1.0, start.speed, math.radians(start.flight_path_angle)
-        P[d.P_H0], P[d.P_X0] = start.altitude, start.downrange
-    if site.atmosphere == "thesis":
-        LAY = thesis_layers(site.altitude, site.temperature, site.density, planet.radius, g0)
+        row, dv_i = _stage_row(i, st, m_ign, g0, tables, warn)
+        rows.append(row)
+        dv += dv_i
+    stages = np.array(rows, dtype=STAGE)
+    wind = site.wind
+    if wind is not None:
+        wz = wind.sea_level_altitudes(site.altitude)
+        wind0, wind_n, wind_step, w_max = tables.add(wz, wind.east, wind.north), len(wz), wind.step, wind.max_speed
     else:
-        LAY = np.zeros((1, 4))
-    return Packed(P=P, S=S, CT=_cat([c[0] for c in curves]), CF=_cat([c[1] for c in curves]),
-                  DM=_cat([t[0] for t in tables]), DOFF=_cat([t[1] for t in tables]),
-                  DON=_cat([t[2] for t in tables]), LAY=LAY, warnings=tuple(warn),
-                  v_max=_speed_bound(vehicle, masses, site, planet, start))
-
-
-def _speed_bound(vehicle: Vehicle, masses: list[float], site: Site, planet: Planet,
-                 start: InFlight | None) -> float:
-    """[m/s] :attr:`Packed.v_max`; ``masses`` are the stages' ignition masses."""
-    ideal = sum(st.isp * planet.g0 * math.log(m / (m - st.propellant_mass))
-                for st, m in zip(vehicle.stages, masses, strict=True))
-    r = planet.radius + site.altitude
-    escape = math.sqrt(2.0 * planet.mu / r)
-    return 2.0 * (ideal + escape + abs(planet.rotation_rate) * r + (start.speed if start else 0.0))
+        wind0, wind_n, wind_step, w_max = 0, 0, 0.0, 0.0
+    lat, az, el = math.radians(site.latitude), math.radians(launch.azimuth), math.radians(launch.elevation)
+    axes = pad_axes(lat, az)
+    omega = planet.rotation_rate
+    r_site = planet.radius + site.altitude
+    if start is not None:
+        s = start_state(start, r_site, lat, az)
+        v0 = math.sqrt(s[3] ** 2 + s[4] ** 2 + s[5] ** 2)
+    else:
+        s, v0 = (0.0,) * 6, 0.0
+    attitude = ATTITUDES[launch.attitude]
+    tab = get_tab(get_method(settings.method))
+    # the C-level signal check: from the main thread of compiled code only (plain Python, with
+    # NUMBA_DISABLE_JIT, is interrupted by Python itself)
+    in_main = threading.current_thread() is threading.main_thread() and not getattr(numba_config, "DISABLE_JIT", False)
+    if site.atmosphere == "thesis":
+        layers = thesis_layers(site.altitude, site.temperature, site.density, planet.radius, g0)
+        lay0, lay_n = tables.add(layers.reshape(-1)), len(layers)
+    else:
+        lay0, lay_n = 0, 0
+    e: dict[str, Any] = {}
+    e["radius"], e["g0"], e["gravity"], e["j2"], e["mu"] = planet.radius, g0, GRAVITY_MODELS[planet.gravity], \
+        planet.j2, planet.mu
+    e["r_site"], e["site_alt"], e["spin"] = r_site, site.altitude, omega != 0.0
+    e["wx"], e["wy"], e["wz"] = omega * axes.pole[0], omega * axes.pole[1], omega * axes.pole[2]
+    e["kx"], e["ky"], e["kz"] = axes.pole
+    e["ex0"], e["ey0"], e["ez0"] = axes.east
+    e["pmx"], e["pmy"], e["pmz"] = prime_meridian(lat, math.radians(site.longitude), az)
+    e["elev"], e["rail_h"], e["turn_alt"] = el, launch.rail_length * math.sin(el), launch.turn_altitude
+    e["kick"], e["azimuth"], e["attitude"], e["weathercock"] = math.radians(launch.pitchover), az, attitude, \
+        launch.weathercock_rate
+    e["atm"], e["rho0"], e["hscale"], e["tconst"] = ATMOSPHERES[site.atmosphere], site.sea_level_density, \
+        site.scale_height, site.temperature
+    e["lay0"], e["lay_n"], e["wind_n"], e["wind0"], e["wind_step"] = lay0, lay_n, wind_n, wind0, wind_step
+    e["n_state"] = N_STATE_BODY if attitude == WEATHERCOCK else N_STATE
+    e["t_max"], e["until"], e["min_perigee"] = settings.max_time, int(Until[settings.until.upper()]), \
+        settings.min_perigee
+    e["v_limit"] = 10.0 * (v0 + dv + w_max + math.sqrt(2.0 * g0 * planet.radius) + abs(omega) * r_site) \
+        + V_LIMIT_MARGIN
+    e["start"] = start is not None
+    e["s_px"], e["s_py"], e["s_pz"], e["s_vx"], e["s_vy"], e["s_vz"] = s
+    e["h0"] = settings.step if not tab.adaptive else min(settings.step, 1e-3)
+    e["h_max"], e["rtol"], e["atol"] = settings.max_step, settings.rtol, settings.atol
+    e["orbit_rtol"], e["orbit_atol"], e["max_steps"] = settings.orbit_rtol, settings.orbit_atol, settings.max_steps
+    e["record"], e["output_step"], e["max_points"] = settings.record, settings.output_step, settings.max_points
+    e["check_signals"], e["clear_error"] = (CHECK_SIGNALS, CLEAR_ERROR) if in_main else (0, 0)
+    env = np.frombuffer(bytearray(_ENV_STRUCT.pack(*map(e.__getitem__, _ENV_FIELDS))), dtype=ENV)
+    values = PackInfo(planet.radius, e["mu"], r_site, el, e["v_limit"], settings.min_perigee, e["pmx"], e["pmy"],
+                      e["pmz"])
+    if getattr(numba_config, "DISABLE_JIT", False):  # plain Python reads the records' fields as attributes
+        env, stages = env.view(np.recarray), stages.view(np.recarray)
+    frame = Frame(latitude=lat, longitude=math.radians(site.longitude), azimuth=az, r_site=r_site, pole=axes.pole,
+                  east0=axes.east, omega=(e["wx"], e["wy"], e["wz"]))
+    return Packed(env=env, frame=frame, values=values, tab=tab, stages=stages, data=tables.array(),
+                  warnings=tuple(warn), delta_v=dv)

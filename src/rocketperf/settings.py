@@ -33,7 +33,11 @@ BOUNDS: dict[str, tuple[float, float]] = {
     "orbit_rtol": (1e-14, 0.1),
     "orbit_atol": (1e-14, 1e3),
     "max_time": (1e-3, 1e7),
+    "output_step": (1e-6, 1e4),
 }
+#: Whole-number settings, ``key: (lowest, highest)``: the time series' points cost memory
+#: (about 30 numbers a point), the steps cost time.
+WHOLE_BOUNDS: dict[str, tuple[int, int]] = {"max_steps": (1, 1_000_000_000), "max_points": (16, 2_000_000)}
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -50,10 +54,14 @@ class Settings:
     max_time : float  [s] the run stops here at the latest (thesis: 8000 s)
     until : str  one of impact, apogee, burnout (final stage), orbit
     min_perigee : float  [m] above sea level for a run to count as in orbit
-    max_step : float  [s] largest step of the adaptive methods (inf: no limit); a smaller one
-        gives a finer time series for plots and CSV, not a more accurate result
+    max_step : float  [s] largest step of the adaptive methods (inf: no limit)
     record : bool  keep the time series (False: events and maxima only)
     max_steps : int  safety limit on the number of steps
+    output_step : float  [s] interval of the time series of the adaptive methods, read from
+        their own interpolant (it does not change the steps, so not the answer); the fixed-step
+        methods record their steps
+    max_points : int  most points of the time series kept: when full, every other point is
+        dropped and the interval doubled (memory stays flat however long the run)
     """
 
     method: str = DEFAULT_METHOD
@@ -68,6 +76,8 @@ class Settings:
     max_step: float = math.inf
     record: bool = True
     max_steps: int = 20_000_000
+    output_step: float = 0.05
+    max_points: int = 100_000
 
     def __post_init__(self) -> None:
         name = str(self.method).lower()
@@ -82,5 +92,9 @@ class Settings:
         if max_step is None or not max_step > 0:  # inf allowed: no limit
             raise InputError(f"simulation.max_step: must be > 0, got {self.max_step!r}")
         object.__setattr__(self, "max_step", max_step)
+        for key, (least, most) in WHOLE_BOUNDS.items():
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int) or not least <= value <= most:
+                raise InputError(f"simulation.{key}: must be a whole number from {least:,} to {most:,}, got {value!r}")
         if self.until not in UNTIL_CHOICES:
             raise InputError(f"simulation.until: got {self.until!r}; choose one of {', '.join(UNTIL_CHOICES)}")

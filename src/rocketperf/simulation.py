@@ -1,29 +1,29 @@
-"""``simulate(vehicle, ...) -> Flight``: the one entry point of a run."""
+"""``simulate(vehicle, ...) -> Flight``: the one door into the compiled core.
+
+Everything that reads the core's records is here: the result, the plots, the studies and Monte
+Carlo see only :class:`~rocketperf.result.Flight` and its named parts.
+"""
 from __future__ import annotations
+
+import math
+from typing import Any
 
 import numpy as np
 
-from rocketperf import dynamics as d
-from rocketperf._jit import Array
-from rocketperf._signals import CHECK_SIGNALS, CLEAR_ERROR
+from rocketperf.dynamics import AUX_NAMES, V_HOLD
 from rocketperf.errors import InputError
-from rocketperf.flight import (
-    DIVERGED,
-    EVENT_NAMES,
-    INTERRUPTED,
-    NO_LIFTOFF,
-    OK,
-    STEP_LIMIT,
-    STEP_UNDERFLOW,
-    fly,
-)
-from rocketperf.integrate.tableaux import get_method
-from rocketperf.models.orbit import ECC, ENERGY, PERIOD, R_APOGEE, R_PERIGEE, SMA, elements
+from rocketperf.flight import IGNITION, LIFTOFF, X_DOWNRANGE, Status, fly
+from rocketperf.models import frame as fr
+from rocketperf.models.frame import Frame
+from rocketperf.models.orbit import cutoff_elements
 from rocketperf.models.site import InFlight, Launch, Planet, Site
 from rocketperf.models.vehicle import Vehicle
 from rocketperf.pack import Packed, pack
-from rocketperf.result import Event, Flight, Maximum, Orbit
+from rocketperf.result import Event, Flight, Maximum, Orbit, event_of
 from rocketperf.settings import Settings
+
+#: ``Flight.status`` of each :class:`Status`.
+STATUS_NAMES = tuple(s.name.lower() for s in Status)
 
 #: Kinds of the runs that cannot be flown or finished (:attr:`FlightError.kind`,
 #: :attr:`PreflightError.kind`): a few words each, by which a study groups its failed flights.
@@ -31,6 +31,7 @@ TIPS_OVER = "tips over at launch"
 DOES_NOT_LIFT_OFF = "does not lift off"
 DIVERGED_KIND = "integration diverged"
 STEP_UNDERFLOW_KIND = "step size underflow"
+STEP_LIMIT_KIND = "step limit reached"
 
 
 class FlightError(RuntimeError):
@@ -52,55 +53,34 @@ class PreflightError(InputError):
         self.kind = kind
 
 
-#: The most points a flight's time series keeps (about 21 MB): a longer run keeps every other
-#: point, then every fourth, ... (the events and maxima see every step).
-MAX_RECORD = 200_000
+def run_packed(pk: Packed) -> tuple[np.ndarray, ...]:
+    """Call the compiled core on packed data; returns its raw records (for this module only)."""
+    out: tuple[np.ndarray, ...] = fly(pk.env, pk.tab, pk.stages, pk.data)
+    return out
 
 
-def run_packed(pk: Packed, settings: Settings,
-               signals: bool = True) -> tuple[Array, Array, Array, Array, Array, Array, Array, int]:
-    """Call the compiled core on packed arrays; returns its raw tuple.
+def cutoff_orbit(env: Any, frame: Frame, event: Event, t_liftoff: float = 0.0) -> Orbit:
+    """The orbit of a state (at final cutoff) of a run packed into ``env``; altitudes above sea level.
 
-    ``signals``: the core checks for Ctrl-C now and then (:mod:`rocketperf._signals`); False
-    where the flight runs in a thread that does not hold the interpreter.
+    The same elements, radius and in-orbit test as the compiled core's check at final cutoff
+    (:func:`rocketperf.flight._final_cutoff`, both :func:`rocketperf.models.orbit.cutoff_elements`):
+    in orbit when bound with the perigee above ``env.min_perigee`` (``Settings.min_perigee``).
+    The inertial velocity adds the ground's own; the node is measured from the prime meridian's
+    direction at ``t_liftoff``.
     """
-    tab = get_method(settings.method)
-    return fly(tab.A, tab.b, tab.c, tab.e, tab.e3, tab.adaptive, tab.error_order,
-               settings.step if not tab.adaptive else min(settings.step, 1e-3), settings.max_step,
-               settings.rtol, settings.atol, settings.orbit_rtol, settings.orbit_atol,
-               settings.max_steps, MAX_RECORD if settings.record else 0,
-               pk.P, pk.S, pk.CT, pk.CF, pk.DM, pk.DOFF, pk.DON, pk.LAY, pk.v_max,
-               CHECK_SIGNALS if signals else 0, CLEAR_ERROR if signals else 0)
+    (rx, ry, rz), (vx, vy, vz), (wx, wy, wz), (kx, ky, kz) = event.position, event.velocity, frame.omega, frame.pole
+    el = cutoff_elements(rx, ry, rz, vx, vy, vz, env.mu, wx, wy, wz, kx, ky, kz, env.pmx, env.pmy, env.pmz,
+                         event.time - t_liftoff)
+    return _orbit(env, *el)
 
 
-def _event(row: np.ndarray) -> Event:
-    stage = int(row[1])
-    return Event(EVENT_NAMES[int(row[0])], stage if stage > 0 else None, *map(float, row[2:8]))
-
-
-def cutoff_orbit(P: np.ndarray, altitude: float, speed: float, flight_path_angle: float) -> Orbit:
-    """The orbit of a state (at final cutoff) of a run packed into ``P``; altitudes above sea level.
-
-    ``altitude`` [m] above the site, ``speed`` [m/s] over the ground, ``flight_path_angle``
-    [rad].  The same elements, radius and in-orbit test as the compiled core's check at
-    final cutoff (:func:`rocketperf.flight._final_cutoff`): in orbit when bound with the
-    perigee above ``P[P_MINPERI]`` (``Settings.min_perigee``).
-    """
-    r = P[d.P_RADIUS] + P[d.P_SITE_ALT] + altitude
-    el = elements(r, speed, flight_path_angle, P[d.P_MU], P[d.P_VROT_IN] * r, P[d.P_VROT_CROSS] * r)
-    perigee = float(el[R_PERIGEE] - P[d.P_RADIUS])
-    bound = el[ECC] < 1.0
-    return Orbit(semi_major_axis=float(el[SMA]), eccentricity=float(el[ECC]), perigee_altitude=perigee,
-                 apogee_altitude=float(el[R_APOGEE] - P[d.P_RADIUS]), energy=float(el[ENERGY]),
-                 period=float(el[PERIOD]) if bound else None,
-                 in_orbit=bool(bound and perigee > P[d.P_MINPERI]))
-
-
-def inertial_speed(Y: Array, radius: Array, pk: Packed) -> Array:
-    """[m/s] speed relative to the planet's centre: ground speed plus the ground's rotation."""
-    u_in, u_cross = pk.P[d.P_VROT_IN] * radius, pk.P[d.P_VROT_CROSS] * radius
-    speed: Array = np.sqrt((Y[:, 1] * np.cos(Y[:, 2]) + u_in) ** 2 + u_cross ** 2 + (Y[:, 1] * np.sin(Y[:, 2])) ** 2)
-    return speed
+def _orbit(env: Any, sma: float, ecc: float, energy: float, rp: float, ra: float, period: float, inc: float,
+           raan: float, argp: float) -> Orbit:
+    perigee = rp - env.radius
+    bound = ecc < 1.0
+    return Orbit.make(semi_major_axis=sma, eccentricity=ecc, perigee_altitude=perigee, apogee_altitude=ra - env.radius,
+                      period=period if bound else None, energy=energy, in_orbit=bool(bound and perigee > env.min_perigee),
+                      inclination=inc, raan=raan, argument_of_perigee=argp)
 
 
 def _drag_warnings(vehicle: Vehicle, max_mach: float) -> list[str]:
@@ -126,10 +106,10 @@ def _drag_warnings(vehicle: Vehicle, max_mach: float) -> list[str]:
 
 def preflight(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings: Settings,
               start: InFlight | None = None) -> Packed:
-    """The checks every run passes before it is flown, then its packed arrays.
+    """The checks every run passes before it is flown, then its packed data.
 
-    :func:`simulate` and every flight of a study (Monte Carlo) go through this one function,
-    so that no study flies what ``fly`` refuses.
+    :func:`simulate` and every flight of a study (Monte Carlo) go through this one function and
+    :func:`flight_of`, so that no study flies what ``fly`` refuses.
 
     Raises
     ------
@@ -143,28 +123,30 @@ def preflight(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, sett
     return pack(vehicle, site, launch, planet, settings, start)
 
 
-def check_liftoff(name: str, status: int, E: Array, stats: Array, start: InFlight | None = None) -> None:
-    """FlightError (:data:`DOES_NOT_LIFT_OFF`) unless the raw result of :func:`run_packed` lifted off.
-
-    The check after every run, of :func:`simulate` and of every flight of a study; ``E`` and
-    ``stats`` are the events and statistics of the compiled core, ``start`` the start in flight
-    (which needs no liftoff).
-    """
-    if status == INTERRUPTED:
-        raise KeyboardInterrupt
-    if status == DIVERGED:
-        raise FlightError(f"{name}: the integration diverged at t = {stats[13]:.6g} s (a speed beyond what "
-                          f"the propulsion can give, or a number that is not finite); use a smaller "
-                          f"step or tighter tolerances", DIVERGED_KIND)
-    if status == STEP_UNDERFLOW and start is None and not np.any(E[:, 0] == EVENT_NAMES.index("liftoff")):
-        raise FlightError(f"{name}: the adaptive step size fell below 1e-12 s at t = {stats[13]:.6g} s, "
-                          f"before liftoff; loosen rtol/atol", STEP_UNDERFLOW_KIND)
-    if status == NO_LIFTOFF:
-        raise FlightError(f"{name}: the thrust of stage 1 never exceeds the weight along the "
-                          f"rail; the vehicle does not lift off", DOES_NOT_LIFT_OFF)
-    if start is None and not np.any(E[:, 0] == EVENT_NAMES.index("liftoff")):
-        raise FlightError(f"{name}: the thrust of stage 1 does not exceed the weight along the "
-                          f"rail before t = {stats[13]:g} s; the vehicle does not lift off", DOES_NOT_LIFT_OFF)
+def _failure(vehicle: Vehicle, status: int, t_end: float, settings: Settings, lifted: bool,
+             speed: float, v_limit: float) -> FlightError | None:
+    """The error of a run that cannot give a flight, each cause with its own message."""
+    name = vehicle.name
+    if status == Status.NO_LIFTOFF:
+        return FlightError(f"{name}: the thrust of stage 1 never exceeds the weight along the rail; the "
+                           f"vehicle does not lift off", DOES_NOT_LIFT_OFF)
+    if status == Status.INTERRUPTED:
+        return None  # KeyboardInterrupt, raised by the caller
+    if status == Status.DIVERGED:
+        return FlightError(f"{name}: the integration diverged at t = {t_end:.6g} s (speed {speed:.4g} m/s, "
+                           f"beyond the {v_limit:.4g} m/s this vehicle could reach, or not a number); "
+                           f"use a smaller --step or tighter --rtol/--atol", DIVERGED_KIND)
+    if lifted:
+        return None
+    if status == Status.STEP_UNDERFLOW:
+        return FlightError(f"{name}: the adaptive step size fell below 1e-12 s at t = {t_end:.6g} s, before "
+                           f"liftoff; the tolerances (rtol {settings.rtol:g}, atol {settings.atol:g}) cannot "
+                           f"be met", STEP_UNDERFLOW_KIND)
+    if status == Status.STEP_LIMIT:
+        return FlightError(f"{name}: stopped after {settings.max_steps} steps at t = {t_end:.6g} s, before "
+                           f"liftoff", STEP_LIMIT_KIND)
+    return FlightError(f"{name}: the vehicle does not lift off before max_time = {t_end:.6g} s (its thrust "
+                       f"does not yet exceed the weight along the rail)", DOES_NOT_LIFT_OFF)
 
 
 def simulate(vehicle: Vehicle, site: Site | None = None, launch: Launch | None = None,
@@ -177,32 +159,105 @@ def simulate(vehicle: Vehicle, site: Site | None = None, launch: Launch | None =
 
     Raises
     ------
-    InputError  for an inconsistent input; FlightError when the run cannot finish.
+    InputError  for an inconsistent input; FlightError when the run cannot finish;
+    KeyboardInterrupt when a signal handler raised during the flight (Ctrl-C).
     """
     site, launch, planet = site or Site(), launch or Launch(), planet or Planet()
     settings = settings or Settings()
     pk = preflight(vehicle, site, launch, planet, settings, start)
-    T, Y, X, K, E, stats, counts, status = run_packed(pk, settings)
-    check_liftoff(vehicle.name, status, E, stats, start)
-    events = tuple(_event(row) for row in E)
-    warnings = list(pk.warnings) + _drag_warnings(vehicle, float(stats[3]))
-    if status == STEP_LIMIT:
-        warnings.append(f"stopped after {settings.max_steps} steps at t = {stats[13]:.6g} s")
-    elif status != OK:
-        warnings.append(f"the adaptive step size fell below 1e-12 s at t = {stats[13]:.6g} s; "
+    return flight_of(pk, vehicle, site, launch, planet, settings, start)
+
+
+def flight_of(pk: Packed, vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings: Settings,
+              start: InFlight | None = None) -> Flight:
+    """Fly packed data and build the :class:`Flight` (the second half of :func:`simulate`)."""
+    env = pk.values
+    T, Y, X, KS, E, FIN, ST = run_packed(pk)
+    (mv_t, mv, mm_t, mm, mq_t, mq, ma_t, ma, rhs, steps, rejected, status, n_events, out_step,
+     cut, *cutoff) = ST.view(np.float64).tolist()
+    rhs, steps, rejected, status, n_events = int(rhs), int(steps), int(rejected), int(status), int(n_events)
+    frame = pk.frame
+    rows = E.view(np.float64).reshape(-1, len(E.dtype.names or ())).tolist()
+    final = event_of(FIN.view(np.float64).tolist(), frame, "final")
+    lifted = start is not None or any(r[0] == LIFTOFF for r in rows)
+    if status == Status.INTERRUPTED:
+        raise KeyboardInterrupt
+    err = _failure(vehicle, status, final.time, settings, lifted, final.speed, env.v_limit)
+    if err is not None:
+        raise err
+    warnings = list(pk.warnings)
+    warnings += _drag_warnings(vehicle, mm)
+    if status == Status.STEP_LIMIT:
+        warnings.append(f"stopped after {settings.max_steps} steps at t = {final.time:.6g} s")
+    elif status == Status.STEP_UNDERFLOW:
+        warnings.append(f"the adaptive step size fell below 1e-12 s at t = {final.time:.6g} s; "
                         f"the run stopped there")
-    if planet.rotation_rate != 0.0:
-        warnings.append("planet.rotation_rate only enters the inertial velocity of the orbit elements; "
-                        "the trajectory itself is flown over a non-rotating planet (docs/orbit.md)")
-    cut = [e for e in events if e.kind == "burnout" and e.stage == len(vehicle.stages)]
-    orbit = cutoff_orbit(pk.P, cut[0].altitude, cut[0].speed, cut[0].flight_path_angle) if cut else None
-    final = Event("final", None, float(stats[13]), *map(float, stats[8:13]))
-    radius = planet.radius + site.altitude + Y[:, 3]
-    return Flight(
-        name=vehicle.name, method=settings.method, time=T, states=Y, aux=X, stage=K + 1,
-        radius=radius, inertial_speed=inertial_speed(Y, radius, pk),
-        events=events, max_speed=Maximum(stats[0], stats[1]), max_mach=Maximum(stats[2], stats[3]),
-        max_dynamic_pressure=Maximum(stats[4], stats[5]), max_acceleration=Maximum(stats[6], stats[7]),
+    if n_events > len(E):
+        warnings.append(f"{n_events} events; the first {len(E)} are listed")
+    if len(vehicle.stages) > 1:
+        warnings += _descending_ignitions([event_of(r, frame) for r in rows if r[0] == IGNITION], launch, vehicle)
+    orbit = _orbit(env, *cutoff) if cut else None
+    series = _series(T, Y, X, KS, env, frame)
+    return Flight.make(
+        name=vehicle.name, method=settings.method, time=T, states=series[0], aux=series[1],
+        stage=series[2], radius=series[3], inertial_speed=series[4],
+        event_rows=rows, max_speed=Maximum(mv_t, mv), max_mach=Maximum(mm_t, mm),
+        max_dynamic_pressure=Maximum(mq_t, mq), max_acceleration=Maximum(ma_t, ma),
         final=final, planet={"radius": planet.radius, "g0": planet.g0, "mu": planet.mu},
         orbit=orbit, warnings=tuple(warnings),
-        counts={"rhs_evaluations": int(counts[0]), "steps": int(counts[1]), "rejected": int(counts[2])})
+        counts={"rhs_evaluations": rhs, "steps": steps, "rejected": rejected},
+        position=series[5], velocity=series[6], offset=series[7], frame=frame, output_step=out_step,
+        status=STATUS_NAMES[status])
+
+
+def _empty(*shape: int) -> np.ndarray:
+    a = np.zeros(shape)
+    a.setflags(write=False)
+    return a
+
+
+#: The series of a run without a time series (``record=False``): shared, read-only.
+_NO_SERIES = (_empty(0, 5), _empty(0, len(AUX_NAMES)), np.zeros(0, np.int64), _empty(0), _empty(0), _empty(0, 3),
+              _empty(0, 3), _empty(0, 3))
+
+
+def _series(T: np.ndarray, Y: np.ndarray, X: np.ndarray, KS: np.ndarray, env: Any,
+            frame: Frame) -> tuple[np.ndarray, ...]:
+    """The Flight's arrays from the core's records: states (the thesis's five), auxiliaries,
+    stage (1-based), radius, inertial speed, position, velocity, offset."""
+    if len(T) == 0:
+        return _NO_SERIES
+    r = Y[:, 1:4].copy()
+    r[:, 0] += env.r_site
+    v = np.ascontiguousarray(Y[:, 4:7])
+    radius = np.sqrt(np.einsum("ij,ij->i", r, r))
+    speed = np.sqrt(np.einsum("ij,ij->i", v, v))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        sin_g = np.einsum("ij,ij->i", r, v) / (radius * speed)
+    gamma = np.where(speed > V_HOLD, np.arcsin(np.clip(np.nan_to_num(sin_g), -1.0, 1.0)), env.elev)
+    states = np.column_stack([Y[:, 0], speed, gamma, fr.altitudes(Y[:, 1:4], env.r_site), X[:, X_DOWNRANGE]])
+    inertial = frame.inertial_velocity(r, v)
+    return (states, X[:, :len(AUX_NAMES)], KS + 1, radius, np.sqrt(np.einsum("ij,ij->i", inertial, inertial)), r, v,
+            np.ascontiguousarray(Y[:, 1:4]))
+
+
+def _descending_ignitions(events: list[Event], launch: Launch, vehicle: Vehicle) -> list[str]:
+    """A warning for each upper stage that ignites while falling in a (non-vertical) gravity turn:
+    its thrust then points along the velocity, towards the ground (issue 16).  A vertical flight
+    thrusts straight up, ascending or descending (docs/model.md)."""
+    out: list[str] = []
+    if launch.attitude != "turn":
+        return out
+    for e in events:
+        if e.kind != "ignition" or e.stage is None or e.stage == 1:
+            continue
+        if vehicle.stages[e.stage - 1].attitude_program is not None:
+            continue
+        if e.flight_path_angle < 0.0 and e.speed > 0.0 and abs(e.flight_path_angle) < 0.5 * math.pi * (1 - 1e-9):
+            out.append(f"stage {e.stage} ignites at t = {e.time:.4g} s while descending (flight-path angle "
+                       f"{math.degrees(e.flight_path_angle):.3g} deg): in the gravity turn its thrust points "
+                       f"along the velocity, towards the ground")
+    return out
+
+
+__all__ = ["FlightError", "PreflightError", "cutoff_orbit", "flight_of", "preflight", "run_packed", "simulate"]

@@ -37,7 +37,10 @@ def test_an_apogee_below_the_turn_altitude_falls_straight_down():
     f = simulate(v, Site(), Launch(elevation=80.0, rail_length=5.0, turn_altitude=1e6), Planet(), Settings())
     kinds = [e.kind for e in f.events]
     assert kinds[-3:] == ["apogee", "turn", "impact"] and f.warnings == ()
-    assert f.find("turn")[0].flight_path_angle == pytest.approx(-math.pi / 2, abs=1e-12)
+    turn = f.find("turn")[0]
+    assert turn.speed == 0.0  # released at rest: its angle is the direction it moves off in, below
+    after = np.nonzero(f.time > turn.time)[0][0]
+    assert f.flight_path_angle[after] == pytest.approx(-math.pi / 2, abs=1e-12)
     assert f.impact is not None and f.impact.altitude == pytest.approx(0.0, abs=1e-6)
 
 
@@ -67,14 +70,13 @@ def test_a_divergent_fixed_step_run_is_an_error():
     assert err.value.kind == sim.DIVERGED_KIND
 
 
-def test_the_record_stays_bounded(monkeypatch):
-    """A run of 80,000 steps kept in at most MAX_RECORD points, every other one dropped when full;
+def test_the_record_stays_bounded():
+    """A run of 80,000 steps kept in at most max_points points, every other one dropped when full;
     the events (not decimated) are those of the same run with the whole record."""
     v = Vehicle(name="v", stages=(stage(cd=0.3),))
-    run = (v, Site(), Launch(elevation=90.0), Planet(), Settings(method="rk4", step=1e-3))
-    whole = simulate(*run)
-    monkeypatch.setattr(sim, "MAX_RECORD", 1000)
-    short = simulate(*run)
+    run = (v, Site(), Launch(elevation=90.0), Planet())
+    whole = simulate(*run, Settings(method="rk4", step=1e-3))
+    short = simulate(*run, Settings(method="rk4", step=1e-3, max_points=1000))
     assert len(whole.time) > 50_000 and 500 <= len(short.time) <= 1000
     assert np.all(np.diff(short.time) > 0) and short.time[0] == 0.0
     assert [(e.kind, e.time, e.altitude) for e in short.events] == \

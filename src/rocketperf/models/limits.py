@@ -55,13 +55,13 @@ LIMITS: dict[str, Limit] = {
     "temperature": Limit(1.0, 1e4, "K"),
     "density": Limit(0.0, 1e3, "kg/m^3"),  # site and sea-level density
     "pressure": Limit(0.0, 1e8, "Pa"),
-    "scale height": Limit(1.0, 1e6, "m"),
+    "scale height": Limit(1.0, 1e16, "m"),  # 1e15 m: a uniform atmosphere (closed-form checks)
     "rail length": Limit(0.0, 1e4, "m"),
     "altitude": Limit(0.0, 1e9, "m"),  # turn altitude; the altitude of a start in flight
     "distance": Limit(-1e9, 1e9, "m"),  # downrange of a start in flight
     "speed": Limit(0.0, 1e6, "m/s"),  # speed of a start in flight
     # planet
-    "planet radius": Limit(1.0, 1e9, "m"),
+    "planet radius": Limit(1.0, 1e13, "m"),  # 1e12 m: a flat planet (the wind's Galilean check)
     "g0": Limit(1e-3, 1e3, "m/s^2"),
     "rotation rate": Limit(-1.0, 1.0, "rad/s"),
     # flight-computer logs

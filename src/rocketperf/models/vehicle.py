@@ -4,12 +4,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from math import pi
+from typing import NamedTuple
 
 import numpy as np
 
 from rocketperf.errors import InputError
 from rocketperf.models._checks import non_negative, positive
 from rocketperf.models.aero import Aero, ConstantCD, DragProfile
+from rocketperf.models.attitude import AttitudeProgram
 from rocketperf.models.limits import plausible
 from rocketperf.models.propulsion import (
     ConstantThrust,
@@ -40,6 +42,8 @@ class Stage:
     thrust_scale, burn_time_scale, cd_scale : float
         Multipliers (1 = as given), used by dispersion studies.  ``burn_time_scale``
         stretches a thrust curve in time at constant total impulse.
+    attitude_program : AttitudeProgram or None  the body axis against time since ignition,
+        instead of the vehicle's attitude mode while this stage flies (models/attitude.py)
     """
 
     name: str = ""
@@ -54,6 +58,7 @@ class Stage:
     thrust_scale: float = 1.0
     burn_time_scale: float = 1.0
     cd_scale: float = 1.0
+    attitude_program: AttitudeProgram | None = None
 
     def __post_init__(self) -> None:
         w = f"stage {self.name}" if self.name else "stage"
@@ -64,6 +69,8 @@ class Stage:
             object.__setattr__(self, key, non_negative(f"{w}: {key}", getattr(self, key)))
         for key, quantity in _STAGE_LIMITS.items():
             plausible(f"{w}: {key}", getattr(self, key), quantity)
+        if self.attitude_program is not None and not isinstance(self.attitude_program, AttitudeProgram):
+            raise InputError(f"{w}: attitude_program must be an AttitudeProgram, got {self.attitude_program!r}")
 
     @staticmethod
     def area_from_diameter(diameter: float) -> float:
@@ -102,8 +109,7 @@ class Vehicle:
         return [m - s.propellant_mass for m, s in zip(self.ignition_masses(), self.stages, strict=True)]
 
 
-@dataclass(frozen=True, eq=False)
-class StageThrust:
+class StageThrust(NamedTuple):
     """A stage's propulsion as flown: after ``thrust_scale`` and ``burn_time_scale`` (SI).
 
     Attributes
@@ -136,7 +142,8 @@ def stage_thrust(stage: Stage, m_ignition: float, g0: float) -> StageThrust:
     p, scale, stretch = stage.propulsion, stage.thrust_scale, stage.burn_time_scale
     c = stage.isp * g0
     if isinstance(p, ThrustCurve):
-        times, forces = p.times * stretch, p.thrusts * (scale / stretch)
+        times = p.times if stretch == 1.0 else p.times * stretch
+        forces = p.thrusts if scale == stretch else p.thrusts * (scale / stretch)
         tb = curve_burn_time(times, forces, stage.propellant_mass, stage.isp, g0)
         whole = p.total_impulse * scale / c
         burnt = min(stage.propellant_mass, whole)
@@ -152,8 +159,7 @@ def stage_thrust(stage: Stage, m_ignition: float, g0: float) -> StageThrust:
                        stage.propellant_mass)
 
 
-@dataclass(frozen=True, eq=False)
-class StageDrag:
+class StageDrag(NamedTuple):
     """A stage's drag coefficient as flown: after ``cd_scale``.
 
     Attributes
@@ -166,6 +172,7 @@ class StageDrag:
     mach: np.ndarray | None
     cd_off: np.ndarray | float
     cd_on: np.ndarray | float
+    mach_step: float = 0.0  # the rows' Mach spacing when even (the core's O(1) lookup), else 0
 
     def at(self, mach: float, burning: bool) -> float:
         """CD at ``mach``: a table is read linearly between rows, its ends held (ERRATA drag.m)."""
@@ -185,7 +192,10 @@ def stage_drag(stage: Stage) -> StageDrag:
     a = stage.aero
     if isinstance(a, DragProfile):
         on = a.cd if a.cd_power_on is None else a.cd_power_on  # set by DragProfile itself
-        return StageDrag(a.mach, a.cd * stage.cd_scale, on * stage.cd_scale)
+        k = stage.cd_scale
+        if k == 1.0:
+            return StageDrag(a.mach, a.cd, on, a.mach_step)
+        return StageDrag(a.mach, a.cd * k, on * k, a.mach_step)
     if isinstance(a, ConstantCD):
         cd = a.cd * stage.cd_scale
         return StageDrag(None, cd, cd)
