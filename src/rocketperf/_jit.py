@@ -29,7 +29,7 @@ from typing import Any, TypeAlias, TypeVar, cast
 import numpy as np
 import numpy.typing as npt
 from llvmlite import ir
-from numba import njit, types
+from numba import carray, njit, types
 from numba.core import caching
 from numba.extending import intrinsic, overload
 
@@ -39,6 +39,7 @@ Array: TypeAlias = npt.NDArray[np.float64]
 Record: TypeAlias = Any
 
 F = TypeVar("F", bound=Callable[..., Any])
+A = TypeVar("A", bound=np.ndarray)
 
 _PACKAGE = Path(__file__).resolve().parent
 #: The files whose code is compiled into the flight core (inlined into one another).
@@ -109,6 +110,36 @@ def new_records(n: int, dtype: np.dtype) -> np.ndarray:
 def _new_records_compiled(n: Any, dtype: Any) -> Any:
     def impl(n: Any, dtype: Any) -> Any:
         return np.zeros(n, dtype)
+
+    return impl
+
+
+@intrinsic
+def _pointer_to(typingctx: Any, address: Any, array: Any) -> Any:
+    """The integer ``address`` as a pointer to ``array``'s element type, from compiled code."""
+    ptr = types.CPointer(array.dtype)
+    sig = ptr(address, array)
+
+    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+        return builder.inttoptr(args[0], context.get_value_type(ptr))
+
+    return sig, codegen
+
+
+def unmanaged(a: A) -> A:
+    """``a``; compiled, a view of its memory that numba does not reference-count.
+
+    numba increments and decrements an array's reference count (an atomic operation) at every
+    non-inlined call that takes it; a view made from a bare pointer has no count to keep.  The
+    caller keeps ``a`` alive for as long as the view is used (a flight's tables, for the flight).
+    """
+    return a
+
+
+@overload(unmanaged)
+def _unmanaged_compiled(a: Any) -> Any:
+    def impl(a: Any) -> Any:
+        return carray(_pointer_to(a.ctypes.data, a), a.shape)
 
     return impl
 

@@ -22,7 +22,7 @@ from enum import IntEnum
 
 import numpy as np
 
-from rocketperf._jit import Array, Record, call_int, call_void, jit, jit_inline, new_records
+from rocketperf._jit import Array, Record, call_int, call_void, jit, jit_inline, new_records, unmanaged
 from rocketperf.dynamics import (
     A_ACC,
     A_MACH,
@@ -496,16 +496,26 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
     ``env_rec`` holds one record of :data:`rocketperf.dynamics.ENV`.
     """
     env = env_rec[0]
+    # the tables and the stages are read at every evaluation of the right-hand side: views without
+    # a reference count (the caller holds the arrays for the call)
+    data, stages = unmanaged(data), unmanaged(stages)
     n = env.n_state
     s = tab.stages
-    A, c = tab.A, tab.c
+    A, c, tab_e, tab_e3 = unmanaged(tab.A), unmanaged(tab.c), unmanaged(tab.e), unmanaged(tab.e3)
     adaptive = tab.adaptive
     dense = tab.interpolant != NO_INTERPOLANT
-    K = np.zeros((s + 1 + tab.extra, n))
-    Kx = np.zeros((1, n))
-    F = np.zeros((N_DENSE, n))
-    y, y_new, tmp, y_ev, y_out, y_ap = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
-    aux, aux_end = np.zeros(N_AUX), np.zeros(N_AUX)
+    nk = s + 1 + tab.extra
+    W = np.zeros(nk * n + n + N_DENSE * n + 6 * n + 2 * N_AUX)
+    K = unmanaged(W[:nk * n]).reshape((nk, n))
+    o = nk * n
+    Kx = unmanaged(W[o:o + n]).reshape((1, n))
+    o += n
+    F = unmanaged(W[o:o + N_DENSE * n]).reshape((N_DENSE, n))
+    o += N_DENSE * n
+    y, y_new, tmp = unmanaged(W[o:o + n]), unmanaged(W[o + n:o + 2 * n]), unmanaged(W[o + 2 * n:o + 3 * n])
+    y_ev, y_out, y_ap = unmanaged(W[o + 3 * n:o + 4 * n]), unmanaged(W[o + 4 * n:o + 5 * n]), unmanaged(W[o + 5 * n:o + 6 * n])
+    o += 6 * n
+    aux, aux_end = unmanaged(W[o:o + N_AUX]), unmanaged(W[o + N_AUX:o + 2 * N_AUX])
     Mrec = new_records(1, MODE)
     md = Mrec[0]
     E = new_records(MAX_EVENTS, EVENT)
@@ -586,7 +596,7 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
             n_rhs += s
             if not adaptive:
                 break
-            err = error_norm(K, hs, tab.e, tab.e3, y, tmp, rtol, atol)
+            err = error_norm(K, hs, tab_e, tab_e3, y, tmp, rtol, atol)
             if err <= 1.0:
                 grown = hs * step_factor(err, tab.error_order, rejected)
                 h = max(h, grown) if hit else grown
@@ -728,6 +738,6 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
     S.status = md.status
     S.events = md.nev
     S.rhs, S.steps, S.rejected = n_rhs, n_steps, n_rej
-    S.output_step = dt_out
+    S.output_step = dt_out if W.shape[0] > 0 else 0.0  # W is used (kept alive) to here: its views do not count
     nev = min(md.nev, E.shape[0])
     return RT[:nrec], RY[:nrec], RX[:nrec], RK[:nrec], E[:nev], FIN, Srec
