@@ -29,7 +29,8 @@ from typing import Any, TypeAlias, TypeVar, cast
 import numpy as np
 import numpy.typing as npt
 from llvmlite import ir
-from numba import carray, njit, types
+from numba import njit, types
+from numba.np.numpy_support import carray
 from numba.core import caching
 from numba.extending import intrinsic, overload
 
@@ -117,7 +118,7 @@ def _new_records_compiled(n: Any, dtype: Any) -> Any:
 @intrinsic
 def _pointer_to(typingctx: Any, address: Any, array: Any) -> Any:
     """The integer ``address`` as a pointer to ``array``'s element type, from compiled code."""
-    ptr = types.CPointer(array.dtype)
+    ptr = types.CPointer(array.dtype)  # type: ignore[no-untyped-call]
     sig = ptr(address, array)
 
     def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
@@ -139,7 +140,7 @@ def unmanaged(a: A) -> A:
 @overload(unmanaged)
 def _unmanaged_compiled(a: Any) -> Any:
     def impl(a: Any) -> Any:
-        return carray(_pointer_to(a.ctypes.data, a), a.shape)
+        return carray(_pointer_to(a.ctypes.data, a), a.shape)  # type: ignore[call-arg]
 
     return impl
 
