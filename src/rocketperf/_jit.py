@@ -30,9 +30,9 @@ import numpy as np
 import numpy.typing as npt
 from llvmlite import ir
 from numba import njit, types
-from numba.np.numpy_support import carray
 from numba.core import caching
 from numba.extending import intrinsic, overload
+from numba.np.numpy_support import carray
 
 #: What the compiled functions take and return, for the type checker (numba types them itself).
 Array: TypeAlias = npt.NDArray[np.float64]
