@@ -7,19 +7,52 @@ choice of Runge-Kutta methods, up to and including orbit.
 >>> from rocketperf import simulate                    # doctest: +SKIP
 >>> from rocketperf.io.config import load_vehicle      # doctest: +SKIP
 """
-from importlib.metadata import version as _version
+from __future__ import annotations
 
-from rocketperf.errors import InputError
-from rocketperf.models.aero import ConstantCD, DragProfile
-from rocketperf.models.propulsion import ConstantThrust, ThrustCurve, ThrustToWeight
-from rocketperf.models.site import InFlight, Launch, Planet, Site
-from rocketperf.models.vehicle import Stage, Vehicle
-from rocketperf.result import Event, Flight, Orbit
-from rocketperf.settings import Settings
-from rocketperf.simulation import FlightError, simulate
+from typing import TYPE_CHECKING, Any
 
-#: The installed distribution's version: pyproject.toml is the one place it is written.
-__version__ = _version("rocketperf")
+if TYPE_CHECKING:
+    from rocketperf.errors import InputError
+    from rocketperf.models.aero import ConstantCD, DragProfile
+    from rocketperf.models.propulsion import ConstantThrust, ThrustCurve, ThrustToWeight
+    from rocketperf.models.site import InFlight, Launch, Planet, Site
+    from rocketperf.models.vehicle import Stage, Vehicle
+    from rocketperf.result import Event, Flight, Orbit
+    from rocketperf.settings import Settings
+    from rocketperf.simulation import FlightError, simulate
+
+#: Where each public name lives.  They load on first use (PEP 562), so that ``import rocketperf``
+#: (and the command line, which starts with it) costs nothing until the library is used: a
+#: Ctrl-C while the compiled core loads is then the command line's to handle.
+_PUBLIC = {
+    "InputError": "rocketperf.errors",
+    "ConstantCD": "rocketperf.models.aero", "DragProfile": "rocketperf.models.aero",
+    "ConstantThrust": "rocketperf.models.propulsion", "ThrustCurve": "rocketperf.models.propulsion",
+    "ThrustToWeight": "rocketperf.models.propulsion",
+    "InFlight": "rocketperf.models.site", "Launch": "rocketperf.models.site", "Planet": "rocketperf.models.site",
+    "Site": "rocketperf.models.site",
+    "Stage": "rocketperf.models.vehicle", "Vehicle": "rocketperf.models.vehicle",
+    "Event": "rocketperf.result", "Flight": "rocketperf.result", "Orbit": "rocketperf.result",
+    "Settings": "rocketperf.settings",
+    "FlightError": "rocketperf.simulation", "simulate": "rocketperf.simulation",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name == "__version__":  # the installed distribution's: pyproject.toml is the one place it is written
+        from importlib.metadata import version
+        return version("rocketperf")
+    if name in _PUBLIC:
+        import importlib
+        value = getattr(importlib.import_module(_PUBLIC[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_PUBLIC, "__version__"])
+
 
 __all__ = [
     "ConstantCD",

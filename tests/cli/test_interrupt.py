@@ -2,9 +2,9 @@
 
 ``python -m rocketperf fly`` of a run of 10^8 fixed steps (minutes); once the process is busy in
 the flight (it has used 4 s of CPU: the imports, the parser and the load of the compiled core
-take about 1.2 s), it gets SIGINT as a terminal's Ctrl-C sends it.  (A SIGINT during the imports
-is the command line's own business, issue 16's CLI part: it is not what this test is about.)  It must exit with status 130 and the one line
-``rocketperf: interrupted`` within 2 s, without a traceback and without writing the CSV.
+take about 1.2 s), it gets SIGINT as a terminal's Ctrl-C sends it.  It must exit with status 130
+and the one line ``rocketperf: interrupted`` within 2 s, without a traceback and without writing
+the CSV.  The same holds for a SIGINT while the library and its compiled core still load.
 """
 from __future__ import annotations
 
@@ -53,3 +53,27 @@ def test_ctrl_c_during_a_long_flight(tmp_path):
     assert stderr.strip().splitlines()[-1] == "rocketperf: interrupted" and "Traceback" not in stderr
     assert waited < 2.0
     assert not out.exists() and stdout == ""
+
+
+@pytest.mark.parametrize("cpu", [0.15, 0.4, 0.8])
+def test_ctrl_c_while_the_library_loads(tmp_path, cpu):
+    """SIGINT after ``cpu`` seconds of CPU: inside the imports of numpy, numba and the compiled
+    core (the first flight starts after about 1.2 s), not in the flight."""
+    out = tmp_path / "f.csv"
+    cmd = [sys.executable, "-m", "rocketperf", "fly", "rrc-2018", "--method", "rk4", "--step", "1e-6",
+           "--max-time", "1e6", "--csv", str(out)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        t0 = time.monotonic()
+        while _cpu_seconds(proc.pid) < cpu and proc.poll() is None and time.monotonic() - t0 < 60:
+            time.sleep(0.005)
+        assert proc.poll() is None, proc.communicate()
+        proc.send_signal(signal.SIGINT)
+        stdout, stderr = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert "Traceback" not in stderr, stderr
+    assert proc.returncode == 130 and stderr.strip().splitlines()[-1] == "rocketperf: interrupted"
+    assert stdout == "" and not out.exists()

@@ -3,60 +3,28 @@
 Each command is one module of this package with a :class:`~rocketperf.cli._common.Command`
 named ``COMMAND``; :data:`COMMANDS` lists them in the order of ``--help``.  Shared option sets,
 loading and output checks are in :mod:`rocketperf.cli._common`; the commands import only from
-there and from the library below.
+there and from the library below.  :func:`main` is in :mod:`rocketperf.cli._main`.
 
-Errors of the input (:class:`InputError`), of the run (:class:`FlightError`) and of the file
-system (:class:`OSError`) end as one line ``rocketperf: error: <message>`` on stderr and exit
-status 2.
+This module and the package's own ``__init__`` import nothing heavy, so that a Ctrl-C while the
+library and its compiled core load (most of a second) ends as ``rocketperf: interrupted``
+(exit status 130), not as a traceback.
 """
 from __future__ import annotations
 
-import argparse
-import os
 import sys
 from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
 
-from rocketperf import __version__
-from rocketperf.cli import compare, converge, fly, handcalc, kick, montecarlo, presets
-from rocketperf.cli._common import EXIT_ERROR, Command
-from rocketperf.errors import InputError
-from rocketperf.simulation import FlightError
+if TYPE_CHECKING:
+    from rocketperf.cli._main import COMMANDS, build_parser
 
-__all__ = ["COMMANDS", "build_parser", "main"]
+__all__ = ["COMMANDS", "EXIT_INTERRUPTED", "build_parser", "interrupted", "main"]
 
-#: Every command, by name, in the order of ``--help``.
-COMMANDS: dict[str, Command] = {m.COMMAND.name: m.COMMAND for m in
-                                (fly, presets, handcalc, converge, compare, kick, montecarlo)}
 #: Exit status of Ctrl-C (128 + SIGINT).
 EXIT_INTERRUPTED = 130
-#: Exit status when stdout's reader went away (128 + SIGPIPE, as a program killed by it).
-EXIT_BROKEN_PIPE = 141
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The parser of every command in :data:`COMMANDS`."""
-    parser = argparse.ArgumentParser(
-        prog="rocketperf", description="Flight performance of single- and multi-stage rockets "
-                                       "(3-D point-mass model over a rotating Earth, with wind; up to and including orbit).")
-    parser.add_argument("--version", action="version", version=f"rocketperf {__version__}")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    for command in COMMANDS.values():
-        help_text = command.help[0].upper() + command.help[1:] + "."
-        p = sub.add_parser(command.name, help=command.help, description=help_text,
-                           parents=[make() for make in command.parents])
-        if command.arguments is not None:
-            command.arguments(p)
-        p.set_defaults(run=command.run)
-    return parser
-
-
-def _message(err: BaseException) -> str:
-    if isinstance(err, OSError) and err.filename is not None:
-        return f"{err.filename}: {err.strerror or err}"
-    return str(err)
-
-
-def _interrupted(err: BaseException) -> bool:
+def interrupted(err: BaseException) -> bool:
     """True for Ctrl-C, also when it surfaced inside a C call as a SystemError."""
     seen: set[int] = set()
     e: BaseException | None = err
@@ -68,41 +36,21 @@ def _interrupted(err: BaseException) -> bool:
     return False
 
 
-def _quiet_stdout() -> None:
-    """After a closed pipe on stdout: point it at /dev/null so the exit flush stays silent."""
-    try:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-        os.close(devnull)
-    except (OSError, ValueError):  # stdout is not a real file (a test's buffer)
-        pass
-
-
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line ``argv`` (default ``sys.argv[1:]``); returns the exit status.
-
-    0 on success; 1 where a command says so (``kick`` without a solution); 2 for a bad input, a
-    failed run or a file-system error (one line on stderr); 130 on Ctrl-C; 141 when the reader
-    of stdout went away (``rocketperf ... | head -1``), silently.
-    """
-    parser = build_parser()
+    """Run the command line ``argv`` (default ``sys.argv[1:]``); returns the exit status
+    (:func:`rocketperf.cli._main.main`), also for a Ctrl-C while the library loads."""
     try:
-        args = parser.parse_args(argv)
-    except SystemExit as stop:  # --help, --version, or a usage error (status 2)
-        return int(stop.code or 0)
-    try:
-        return int(args.run(args))
-    except BrokenPipeError as err:
-        if err.filename is not None:  # an output file (a pipe) closed early: say so
-            print(f"rocketperf: error: {_message(err)}", file=sys.stderr)
-            return EXIT_ERROR
-        _quiet_stdout()
-        return EXIT_BROKEN_PIPE
-    except (InputError, FlightError, OSError) as err:
-        print(f"rocketperf: error: {_message(err)}", file=sys.stderr)
-        return EXIT_ERROR
+        from rocketperf.cli import _main
     except (KeyboardInterrupt, SystemError) as err:
-        if not _interrupted(err):
+        if not interrupted(err):
             raise
         print("rocketperf: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
+    return _main.main(argv)
+
+
+def __getattr__(name: str) -> Any:
+    if name in ("COMMANDS", "build_parser"):
+        from rocketperf.cli import _main
+        return getattr(_main, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
