@@ -30,26 +30,33 @@ def _cpu_seconds(pid: int) -> float:
         return math.inf
 
 
-def test_ctrl_c_during_a_long_flight(tmp_path):
-    out = tmp_path / "f.csv"
+def _interrupt_long_flight(out: Path, cpu: float, poll: float) -> tuple[int, str, str, float]:
+    """Start a flight of minutes that writes ``out``, send SIGINT once it has used ``cpu``
+    seconds of CPU; (exit status, stdout, stderr, seconds from the signal to the exit)."""
     cmd = [sys.executable, "-m", "rocketperf", "fly", "rrc-2018", "--method", "rk4", "--step", "1e-6",
            "--max-time", "1e6", "--csv", str(out)]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         t0 = time.monotonic()
-        while _cpu_seconds(proc.pid) < 4.0 and proc.poll() is None and time.monotonic() - t0 < 300:
-            time.sleep(0.05)
+        while _cpu_seconds(proc.pid) < cpu and proc.poll() is None and time.monotonic() - t0 < 300:
+            time.sleep(poll)
         if _cpu_seconds(proc.pid) == math.inf:
             time.sleep(10.0)
         assert proc.poll() is None, proc.communicate()
         sent = time.monotonic()
         proc.send_signal(signal.SIGINT)
         stdout, stderr = proc.communicate(timeout=30)
-        waited = time.monotonic() - sent
+        return proc.returncode, stdout, stderr, time.monotonic() - sent
     finally:
         if proc.poll() is None:
             proc.kill()
-    assert proc.returncode == 130, stderr
+            proc.communicate()
+
+
+def test_ctrl_c_during_a_long_flight(tmp_path):
+    out = tmp_path / "f.csv"
+    code, stdout, stderr, waited = _interrupt_long_flight(out, 4.0, 0.05)
+    assert code == 130, stderr
     assert stderr.strip().splitlines()[-1] == "rocketperf: interrupted" and "Traceback" not in stderr
     assert waited < 2.0
     assert not out.exists() and stdout == ""
@@ -60,20 +67,7 @@ def test_ctrl_c_while_the_library_loads(tmp_path, cpu):
     """SIGINT after ``cpu`` seconds of CPU: inside the imports of numpy, numba and the compiled
     core (the first flight starts after about 1.2 s), not in the flight."""
     out = tmp_path / "f.csv"
-    cmd = [sys.executable, "-m", "rocketperf", "fly", "rrc-2018", "--method", "rk4", "--step", "1e-6",
-           "--max-time", "1e6", "--csv", str(out)]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        t0 = time.monotonic()
-        while _cpu_seconds(proc.pid) < cpu and proc.poll() is None and time.monotonic() - t0 < 60:
-            time.sleep(0.005)
-        assert proc.poll() is None, proc.communicate()
-        proc.send_signal(signal.SIGINT)
-        stdout, stderr = proc.communicate(timeout=30)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.communicate()
+    code, stdout, stderr, _ = _interrupt_long_flight(out, cpu, 0.005)
     assert "Traceback" not in stderr, stderr
-    assert proc.returncode == 130 and stderr.strip().splitlines()[-1] == "rocketperf: interrupted"
+    assert code == 130 and stderr.strip().splitlines()[-1] == "rocketperf: interrupted"
     assert stdout == "" and not out.exists()

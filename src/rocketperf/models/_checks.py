@@ -3,6 +3,9 @@ from __future__ import annotations
 
 import math
 import numbers
+from typing import Any
+
+import numpy as np
 
 from rocketperf.errors import InputError
 
@@ -101,3 +104,27 @@ def in_range(where: str, value: float, low: float, high: float, *, low_open: boo
         bracket = "(" if low_open else "["
         raise InputError(f"{where}: must be in {bracket}{low:g}, {high:g}], got {shown(value)}")
     return x
+
+
+def table_columns(owner: Any, fields: tuple[str, ...], where: str, row: str, numbers_are: str,
+                  unit: str) -> tuple[np.ndarray, ...]:
+    """The columns ``fields`` of the frozen dataclass ``owner`` as checked 1-D float arrays, set
+    back on it: at least one row, equal lengths, finite, the first column increasing.
+
+    ``row`` names a row's columns in the message ("time, elevation, azimuth"), ``numbers_are``
+    what must be finite ("times and angles"), ``unit`` the first column's unit.
+    """
+    cols = tuple(np.atleast_1d(np.asarray(getattr(owner, f), dtype=np.float64)) for f in fields)
+    key = cols[0]
+    if key.ndim != 1 or len(key) < 1 or any(c.shape != key.shape for c in cols):
+        raise InputError(f"{where}: needs at least one ({row}) row, all columns of equal length")
+    if not all(np.all(np.isfinite(c)) for c in cols):
+        raise InputError(f"{where}: {numbers_are} must be finite numbers")
+    bad = np.nonzero(np.diff(key) <= 0)[0]
+    if len(bad):
+        i = int(bad[0]) + 1
+        raise InputError(f"{where}: {fields[0]} must increase, row {i + 1} ({key[i]:g} {unit}) follows "
+                         f"{key[i - 1]:g} {unit}")
+    for f, c in zip(fields, cols, strict=True):
+        object.__setattr__(owner, f, c)
+    return cols

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rocketperf.errors import InputError
+from rocketperf.models._checks import table_columns
 
 #: Attitude modes (name -> code of the compiled core).
 ATTITUDES: dict[str, int] = {"turn": 0, "fixed": 1, "weathercock": 2}
@@ -42,25 +43,13 @@ class AttitudeProgram:
     name: str = "attitude program"
 
     def __post_init__(self) -> None:
-        t = np.atleast_1d(np.asarray(self.time, dtype=np.float64))
-        el = np.atleast_1d(np.asarray(self.elevation, dtype=np.float64))
-        az = np.atleast_1d(np.asarray(self.azimuth, dtype=np.float64))
         where = self.name
-        if t.ndim != 1 or len(t) < 1 or t.shape != el.shape or t.shape != az.shape:
-            raise InputError(f"{where}: needs at least one (time, elevation, azimuth) row, all of equal length")
-        if not all(np.all(np.isfinite(a)) for a in (t, el, az)):
-            raise InputError(f"{where}: times and angles must be finite numbers")
-        bad = np.nonzero(np.diff(t) <= 0)[0]
-        if len(bad):
-            i = int(bad[0]) + 1
-            raise InputError(f"{where}: time must increase, row {i + 1} ({t[i]:g} s) follows {t[i - 1]:g} s")
+        t, el, _ = table_columns(self, ("time", "elevation", "azimuth"), where, "time, elevation, azimuth",
+                                 "times and angles", "s")
         if t[0] < 0:
             raise InputError(f"{where}: times must be >= 0 (time since the stage's ignition)")
         if np.any(np.abs(el) > 90.0):
             raise InputError(f"{where}: elevations must be in [-90, 90] deg")
-        object.__setattr__(self, "time", t)
-        object.__setattr__(self, "elevation", el)
-        object.__setattr__(self, "azimuth", az)
 
     @classmethod
     def constant(cls, elevation: float, azimuth: float) -> AttitudeProgram:

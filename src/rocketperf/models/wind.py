@@ -16,7 +16,7 @@ from functools import cached_property
 import numpy as np
 
 from rocketperf.errors import InputError
-from rocketperf.models._checks import finite, non_negative
+from rocketperf.models._checks import finite, non_negative, table_columns
 from rocketperf.models._tables import uniform_step
 
 #: What the altitudes of a profile are measured from.
@@ -50,23 +50,10 @@ class Wind:
     name: str = "wind"
 
     def __post_init__(self) -> None:
-        z = np.atleast_1d(np.asarray(self.altitude, dtype=np.float64))
-        e = np.atleast_1d(np.asarray(self.east, dtype=np.float64))
-        n = np.atleast_1d(np.asarray(self.north, dtype=np.float64))
         where = self.name
-        if z.ndim != 1 or len(z) < 1 or z.shape != e.shape or z.shape != n.shape:
-            raise InputError(f"{where}: needs at least one (altitude, wind) row, all columns of equal length")
-        if not all(np.all(np.isfinite(a)) for a in (z, e, n)):
-            raise InputError(f"{where}: altitudes and wind components must be finite numbers")
-        bad = np.nonzero(np.diff(z) <= 0)[0]
-        if len(bad):
-            i = int(bad[0]) + 1
-            raise InputError(f"{where}: altitude must increase, row {i + 1} ({z[i]:g} m) follows {z[i - 1]:g} m")
+        table_columns(self, ("altitude", "east", "north"), where, "altitude, wind", "altitudes and wind components", "m")
         if self.above not in REFERENCES:
             raise InputError(f"{where}: above must be one of {', '.join(REFERENCES)}, got {self.above!r}")
-        object.__setattr__(self, "altitude", z)
-        object.__setattr__(self, "east", e)
-        object.__setattr__(self, "north", n)
 
     @classmethod
     def constant(cls, speed: float, direction: float, name: str = "wind") -> Wind:
