@@ -408,6 +408,23 @@ def _push(RT: Array, RY: Array, RX: Array, RK: np.ndarray, nrec: int, t: float, 
 
 # ----------------------------------------------------------------------------- events in a step
 
+@jit_inline
+def _illinois_trial(lo: float, hi: float, g_lo: float, g_hi: float) -> float:
+    """The next trial of the Illinois method in (lo, hi): the secant's root (bisection if it falls outside)."""
+    x = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
+    return x if lo < x < hi else 0.5 * (lo + hi)
+
+
+@jit_inline
+def _illinois_update(x: float, g: float, lo: float, hi: float, g_lo: float, g_hi: float,
+                     side: int) -> tuple[float, float, float, float, int]:
+    """The bracket ``(lo, hi, g_lo, g_hi, side)`` after the trial ``x`` with event value ``g``; the
+    end that stays twice in a row has its value halved (Illinois)."""
+    if g > 0.0:
+        return lo, x, (g_lo * 0.5 if side == 1 else g_lo), g, 1
+    return x, hi, g, (g_hi * 0.5 if side == -1 else g_hi), -1
+
+
 @jit
 def _locate_dense(tab: Tab, ev: int, g_lo: float, g_hi: float, t: float, h: float, x_hi: float, y: Array,
                   F: Array, out: Array, env: Record, stages: np.ndarray, md: Record, data: Array) -> float:
@@ -418,21 +435,10 @@ def _locate_dense(tab: Tab, ev: int, g_lo: float, g_hi: float, t: float, h: floa
     for _ in range(200):
         if hi - lo <= tol:
             break
-        x = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
-        if not (lo < x < hi):
-            x = 0.5 * (lo + hi)
+        x = _illinois_trial(lo, hi, g_lo, g_hi)
         dense_value(tab, x, y, h, F, out)
         g = _event_value(ev, t + x * h, out, env, stages, md, data)
-        if g > 0.0:
-            hi, g_hi = x, g
-            if side == 1:
-                g_lo *= 0.5
-            side = 1
-        else:
-            lo, g_lo = x, g
-            if side == -1:
-                g_hi *= 0.5
-            side = -1
+        lo, hi, g_lo, g_hi, side = _illinois_update(x, g, lo, hi, g_lo, g_hi, side)
     return hi
 
 
@@ -449,21 +455,10 @@ def _locate_restep(tab: Tab, ev: int, g_lo: float, g_hi: float, t: float, h: flo
     for it in range(200):  # noqa: B007 - the count is returned
         if hi - lo <= T_TOL:
             break
-        tau = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
-        if not (lo < tau < hi):
-            tau = 0.5 * (lo + hi)
+        tau = _illinois_trial(lo, hi, g_lo, g_hi)
         stages_call(t, y, tau, tab.A, tab.c, K, tmp, 1, s + 1, env, stages, md, data, aux)
         g = _event_value(ev, t + tau, tmp, env, stages, md, data)
-        if g > 0.0:
-            hi, g_hi = tau, g
-            if side == 1:
-                g_lo *= 0.5
-            side = 1
-        else:
-            lo, g_lo = tau, g
-            if side == -1:
-                g_hi *= 0.5
-            side = -1
+        lo, hi, g_lo, g_hi, side = _illinois_update(tau, g, lo, hi, g_lo, g_hi, side)
     return hi, it + 1
 
 
