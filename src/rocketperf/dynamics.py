@@ -127,6 +127,7 @@ STAGE = np.dtype([
     ("cv0", np.int64), ("cvn", np.int64),  # thrust curve in data: times at cv0, thrusts at cv0 + cvn
     ("dr0", np.int64), ("drn", np.int64), ("drstep", np.float64),  # drag: Mach, CD off, CD on
     ("ap0", np.int64), ("apn", np.int64),  # attitude program: times, elevations, azimuths [rad]
+    ("rc0", np.int64), ("rcn", np.int64),  # recovery devices: trigger codes, values, lags, inflation times, C_D S
 ])
 
 #: The vehicle's mode and the flight's progress (one record, owned by the flight driver).
@@ -137,6 +138,11 @@ MODE = np.dtype([
     ("rail_done", np.bool_), ("turn_done", np.bool_), ("apogee_done", np.bool_), ("in_orbit", np.bool_),
     ("bp", np.int64), ("t_bo", np.float64), ("t_ign_next", np.float64), ("stop", np.bool_),
     ("status", np.int64), ("nev", np.int64), ("theta", np.float64), ("t_liftoff", np.float64),
+    # recovery devices (the last stage's): drag area C_D S = chute_a + chute_b t [m^2] until the
+    # next change at rec_next [s]; rec_alt the highest altitude trigger still waiting (once past
+    # the apogee); rec_apo: a device waits for the apogee (which then restarts the run)
+    ("chute_a", np.float64), ("chute_b", np.float64), ("rec_next", np.float64), ("rec_alt", np.float64),
+    ("rec_armed", np.bool_), ("rec_apo", np.bool_), ("rec_past", np.bool_), ("rec_q", np.bool_),
 ])
 
 
@@ -204,6 +210,9 @@ def rates(t: float, m: float, px: float, py: float, pz: float, vx: float, vy: fl
         cd = table_cd(mach, data, st.dr0, st.dr0 + (2 if md.burning else 1) * n_dr, n_dr, st.drstep)
     q = 0.5 * rho * va * va
     D = q * st.area * cd
+    cda = md.chute_a + md.chute_b * t  # deployed recovery devices
+    if cda > 0.0:
+        D += q * cda
     # gravity, and the rotating frame's Coriolis and centrifugal accelerations
     fx, fy, fz = gravity_vector(rx, ry, rz, env.gravity, env.radius, env.g0, env.j2, env.kx, env.ky, env.kz)
     if env.spin:

@@ -53,6 +53,7 @@ from rocketperf.integrate.stepper import (
 from rocketperf.models.frame import altitude
 from rocketperf.models.gravity import gravity_vector
 from rocketperf.models.orbit import cutoff_elements
+from rocketperf.models.recovery import Trigger
 from rocketperf.settings import Until
 
 
@@ -69,6 +70,8 @@ class EventKind(IntEnum):
     IMPACT = 7
     MAX_TIME = 8
     ORBIT = 9
+    TRIGGER = 10  # a recovery device's trigger fired
+    DEPLOYMENT = 11  # a recovery device deploys (line stretch): its drag area starts to grow
 
 
 class Status(IntEnum):
@@ -83,8 +86,10 @@ class Status(IntEnum):
 
 
 EVENT_NAMES = tuple(k.name.lower() for k in EventKind)
-LIFTOFF, RAIL_EXIT, TURN, BURNOUT, SEPARATION, IGNITION, APOGEE, IMPACT, MAX_TIME, ORBIT = (
+LIFTOFF, RAIL_EXIT, TURN, BURNOUT, SEPARATION, IGNITION, APOGEE, IMPACT, MAX_TIME, ORBIT, TRIGGER, DEPLOYMENT = (
     int(k) for k in EventKind)
+#: The trigger codes of :class:`rocketperf.models.recovery.Trigger`.
+ON_APOGEE, ON_ALTITUDE, ON_TIME = (int(k) for k in Trigger)
 OK, NO_LIFTOFF, STEP_LIMIT, STEP_UNDERFLOW, INTERRUPTED, DIVERGED = (int(s) for s in Status)
 UNTIL_APOGEE, UNTIL_BURNOUT, UNTIL_ORBIT = int(Until.APOGEE), int(Until.BURNOUT), int(Until.ORBIT)
 
@@ -118,7 +123,13 @@ MAX_EVENTS = 256
 #: Steps between two checks for a pending signal.
 CHECK_EVERY = 1024
 # Scheduled (known-in-advance) discontinuities.
-_BREAK, _BURNOUT, _IGNITE, _TMAX = 1, 2, 3, 4
+_BREAK, _BURNOUT, _IGNITE, _TMAX, _RECOVERY = 1, 2, 3, 4, 5
+#: What happened to each recovery device of the last stage (one record a device, floats; times
+#: inf until they happen): its state (R_WAIT ... R_OPEN), the trigger's, deployment's and full
+#: inflation's times, and the dynamic pressure, altitude and speed at deployment.
+REC = np.dtype([("state", np.float64), ("t_trigger", np.float64), ("t_deploy", np.float64), ("t_open", np.float64),
+                ("q", np.float64), ("altitude", np.float64), ("speed", np.float64)])
+R_WAIT, R_ARMED, R_TRIGGERED, R_INFLATING, R_OPEN = 0, 1, 2, 3, 4
 
 
 # ----------------------------------------------------------------------------- small helpers
@@ -152,6 +163,8 @@ def _event_value(ev: int, t: float, y: Array, env: Record, stages: np.ndarray, m
         return float(h - env.rail_h)
     if ev == TURN:
         return float(h - env.turn_alt)
+    if ev == TRIGGER:  # descending through the highest waiting altitude trigger
+        return float(md.rec_alt - h)
     return -h  # IMPACT
 
 
@@ -166,6 +179,8 @@ def _active(ev: int, md: Record) -> bool:
         return phase == RAIL and md.rail_done and not md.turn_done
     if ev == APOGEE:
         return not md.apogee_done and not md.in_orbit
+    if ev == TRIGGER:
+        return md.rec_past and md.rec_alt > -math.inf
     return ev == IMPACT
 
 
@@ -239,7 +254,8 @@ def _zero_length_phases(t: float, y: Array, E: np.ndarray, md: Record, env: Reco
 
 
 @jit
-def _on_state_event(ev: int, t: float, y: Array, E: np.ndarray, md: Record, env: Record) -> None:
+def _on_state_event(ev: int, t: float, y: Array, E: np.ndarray, md: Record, env: Record, RS: np.ndarray,
+                    stages: np.ndarray, data: Array) -> None:
     """Apply state event ``ev`` found at (t, y)."""
     if ev == LIFTOFF:
         md.phase = RAIL
@@ -261,6 +277,11 @@ def _on_state_event(ev: int, t: float, y: Array, E: np.ndarray, md: Record, env:
             _begin_turn(t, y, E, md, env, False)
         if env.until == UNTIL_APOGEE:
             md.stop = True
+        if md.rec_armed:
+            md.rec_past = True
+            _rec_advance(t, y, E, md, RS, stages, env, data)
+    elif ev == TRIGGER:
+        _rec_advance(t, y, E, md, RS, stages, env, data)
     else:
         _record_event(E, md, IMPACT, 0, t, y, env)
         md.stop = True
@@ -295,9 +316,90 @@ def _final_cutoff(t: float, y: Array, E: np.ndarray, md: Record, env: Record, S:
         md.stop = True
 
 
+# ----------------------------------------------------------------------------- recovery devices
+
+@jit
+def _rec_update(md: Record, RS: np.ndarray, st: Record, data: Array) -> None:
+    """From the devices' states: the drag area's line ``chute_a + chute_b t`` until the next
+    change (``rec_next``), the highest waiting altitude trigger and whether one waits for the apogee."""
+    n, r0 = st.rcn, st.rc0
+    a, b, nxt, alt, apo = 0.0, 0.0, math.inf, -math.inf, False
+    for i in range(n):
+        r = RS[i]
+        cda = data[r0 + 4 * n + i]
+        if r.state == R_OPEN:
+            a += cda
+        elif r.state == R_INFLATING:  # linear in time from 0 at deployment to cda at t_open
+            rate = cda / (r.t_open - r.t_deploy)
+            a -= rate * r.t_deploy
+            b += rate
+            nxt = min(nxt, r.t_open)
+        elif r.state == R_TRIGGERED:
+            nxt = min(nxt, r.t_deploy)
+        elif r.state == R_ARMED:
+            code = data[r0 + i]
+            if code == ON_TIME:
+                nxt = min(nxt, md.t_liftoff + data[r0 + n + i])
+            elif not md.rec_past:
+                apo = True
+            elif code == ON_ALTITUDE:
+                alt = max(alt, data[r0 + n + i])
+    md.chute_a, md.chute_b, md.rec_next, md.rec_alt, md.rec_apo = a, b, nxt, alt, apo
+
+
+@jit
+def _rec_advance(t: float, y: Array, E: np.ndarray, md: Record, RS: np.ndarray, stages: np.ndarray, env: Record,
+                 data: Array) -> None:
+    """Fire the triggers due at t, deploy and open the devices due, then :func:`_rec_update`."""
+    st = stages[stages.shape[0] - 1]
+    n, r0 = st.rcn, st.rc0
+    h = altitude(y[1], y[2], y[3], env.r_site)
+    for i in range(n):
+        r = RS[i]
+        if r.state == R_ARMED:
+            code, value = data[r0 + i], data[r0 + n + i]
+            if (code == ON_TIME and md.t_liftoff + value <= t) or (
+                    md.rec_past and (code == ON_APOGEE or (code == ON_ALTITUDE and h <= value))):
+                r.state, r.t_trigger = R_TRIGGERED, t
+                r.t_deploy = t + data[r0 + 2 * n + i]
+                r.t_open = r.t_deploy + data[r0 + 3 * n + i]
+                _record_event(E, md, TRIGGER, md.stage + 1, t, y, env)
+        if r.state == R_TRIGGERED and r.t_deploy <= t:
+            r.state = R_INFLATING
+            r.altitude = h
+            r.speed = math.sqrt(y[4] * y[4] + y[5] * y[5] + y[6] * y[6])
+            md.rec_q = True  # the dynamic pressure is read at the next evaluation, at t
+            _record_event(E, md, DEPLOYMENT, md.stage + 1, t, y, env)
+        if r.state == R_INFLATING and r.t_open <= t:
+            r.state = R_OPEN
+    _rec_update(md, RS, st, data)
+
+
+@jit
+def _rec_arm(t: float, y: Array, E: np.ndarray, md: Record, RS: np.ndarray, stages: np.ndarray, env: Record,
+             data: Array) -> None:
+    """The last stage has burnt out for good: its devices are armed (past the apogee already
+    when descending)."""
+    md.rec_armed = True
+    for i in range(stages[stages.shape[0] - 1].rcn):
+        RS[i].state = R_ARMED
+    if y[4] * (env.r_site + y[1]) + y[5] * y[2] + y[6] * y[3] < 0.0:
+        md.rec_past = True
+    _rec_advance(t, y, E, md, RS, stages, env, data)
+
+
+@jit
+def _rec_dynamic_pressure(t: float, q: float, md: Record, RS: np.ndarray) -> None:
+    """The dynamic pressure at the deployments of time t."""
+    md.rec_q = False
+    for i in range(RS.shape[0]):
+        if RS[i].t_deploy == t and RS[i].state >= R_INFLATING:
+            RS[i].q = q
+
+
 @jit
 def _on_scheduled(kind: int, t: float, y: Array, E: np.ndarray, md: Record, stages: np.ndarray,
-                  env: Record, S: Record) -> bool:
+                  env: Record, S: Record, RS: np.ndarray, data: Array) -> bool:
     """Apply the known discontinuity ``kind`` due at t; True when the mode changed."""
     k = md.stage
     if kind == _BREAK:
@@ -320,11 +422,15 @@ def _on_scheduled(kind: int, t: float, y: Array, E: np.ndarray, md: Record, stag
                 _ignite(t, y, E, md, stages, env)
         else:
             _final_cutoff(t, y, E, md, env, S)
+            if stages[k].rcn > 0:
+                _rec_arm(t, y, E, md, RS, stages, env, data)
     elif kind == _IGNITE:
         _ignite(t, y, E, md, stages, env)
-    else:
+    elif kind == _TMAX:
         _record_event(E, md, MAX_TIME, 0, t, y, env)
         md.stop = True
+    if md.rec_armed and md.rec_next <= t:
+        _rec_advance(t, y, E, md, RS, stages, env, data)
     return True
 
 
@@ -343,6 +449,8 @@ def _next_scheduled(md: Record, stages: np.ndarray, data: Array, t_max: float) -
             best, kind = md.t_bo, _BURNOUT
     elif md.t_ign_next <= best:
         best, kind = md.t_ign_next, _IGNITE
+    if md.rec_next < best:
+        best, kind = md.rec_next, _RECOVERY
     return best, kind
 
 
@@ -486,13 +594,14 @@ def _apogee(t: float, y: Array, Kx: Array, E: np.ndarray, md: Record, env: Recor
 
 @jit
 def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
-        data: Array) -> tuple[Array, Array, Array, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        data: Array) -> tuple[Array, Array, Array, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Fly one trajectory.
 
-    Returns ``(T, Y, X, KS, E, final, stats)``: the recorded times, states, auxiliaries
+    Returns ``(T, Y, X, KS, E, final, stats, recovery)``: the recorded times, states, auxiliaries
     (:data:`rocketperf.dynamics.AUX_NAMES` and the unwrapped downrange) and stage index
     (0 = bottom) of each point; the events (:data:`EVENT` records), the final state (one
-    :data:`EVENT` record), and the maxima, counts and status (one :data:`STATS` record).
+    :data:`EVENT` record), the maxima, counts and status (one :data:`STATS` record) and what
+    happened to each recovery device of the last stage (:data:`REC` records).
     ``env_rec`` holds one record of :data:`rocketperf.dynamics.ENV`.
     """
     env = env_rec[0]
@@ -531,6 +640,12 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
     md.fix_el = env.elev
     md.body_x, md.body_y, md.body_z = md.hold_sin, md.hold_cos, 0.0
     md.t_liftoff = 0.0
+    md.rec_next, md.rec_alt = math.inf, -math.inf
+    n_rec = stages[stages.shape[0] - 1].rcn
+    RS = new_records(max(1, n_rec), REC)
+    for i in range(RS.shape[0]):
+        RS[i].t_trigger = RS[i].t_deploy = RS[i].t_open = math.inf
+        RS[i].q = math.nan
     if env.start:  # released in flight (air launch, or a coast test): no pad, no rail
         y[1], y[2], y[3], y[4], y[5], y[6] = env.s_px, env.s_py, env.s_pz, env.s_vx, env.s_vy, env.s_vz
         md.phase = FREE
@@ -555,6 +670,8 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
             rates_into(t, y, K, 0, env, stages, md, data, aux)
             n_rhs += 1
             changed = False
+            if md.rec_q:
+                _rec_dynamic_pressure(t, aux[A_Q], md, RS)
             _track(t, y, aux, S)
             if record:
                 RT, RY, RX, RK, nrec, halved = _push(RT, RY, RX, RK, nrec, t, y, aux, _unwrap(y, env, md),
@@ -617,8 +734,8 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
         have_F = False
         ev, x_ev = -1, 2.0
         x_ap = -1.0
-        for e_k in range(5):
-            e_i = (LIFTOFF, RAIL_EXIT, TURN, APOGEE, IMPACT)[e_k]
+        for e_k in range(6):
+            e_i = (LIFTOFF, RAIL_EXIT, TURN, APOGEE, IMPACT, TRIGGER)[e_k]
             if not _active(e_i, md):
                 continue
             g_lo = _event_value(e_i, t, y, env, stages, md, data)
@@ -632,7 +749,7 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
                 else:
                     tau, _ = _locate_restep(tab, e_i, g_lo, g_hi, t, hs, y, K, tmp, env, stages, md, data, aux)
                     x = tau / hs
-                if dense and e_i == APOGEE and md.phase == FREE and env.until != UNTIL_APOGEE:
+                if dense and e_i == APOGEE and md.phase == FREE and env.until != UNTIL_APOGEE and not md.rec_apo:
                     x_ap = x
                 elif x < x_ev:
                     ev, x_ev = e_i, x
@@ -704,7 +821,7 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
         if restart:
             t = t_ev
             y[:] = y_ev
-            _on_state_event(ev, t, y, E, md, env)
+            _on_state_event(ev, t, y, E, md, env, RS, stages, data)
             changed = True
             continue
         t = t_end
@@ -723,11 +840,11 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
                 dt_out *= 2.0
                 stride *= 2
         if hit:
-            changed = _on_scheduled(kind_s, t, y, E, md, stages, env, S)
+            changed = _on_scheduled(kind_s, t, y, E, md, stages, env, S, RS, data)
     _fill_event(FIN[0], -1, md.stage + 1, t, y, env, md)
     S.status = md.status
     S.events = md.nev
     S.rhs, S.steps, S.rejected = n_rhs, n_steps, n_rej
     S.output_step = dt_out
     nev = min(md.nev, E.shape[0])
-    return RT[:nrec], RY[:nrec], RX[:nrec], RK[:nrec], E[:nev], FIN, Srec
+    return RT[:nrec], RY[:nrec], RX[:nrec], RK[:nrec], E[:nev], FIN, Srec, RS[:n_rec]

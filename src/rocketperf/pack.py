@@ -17,6 +17,7 @@ from rocketperf.models.atmosphere import ATMOSPHERES, thesis_layers
 from rocketperf.models.attitude import ATTITUDES, WEATHERCOCK
 from rocketperf.models.frame import Frame, pad_axes, prime_meridian
 from rocketperf.models.gravity import GRAVITY_MODELS
+from rocketperf.models.recovery import Trigger
 from rocketperf.models.site import InFlight, Launch, Planet, Site
 from rocketperf.models.vehicle import Stage, Vehicle, stage_drag, stage_thrust
 from rocketperf.settings import Settings, Until
@@ -85,6 +86,18 @@ class _Tables:
         return np.concatenate(self.parts) if self.parts else np.zeros(1)
 
 
+def _recovery_rows(st: Stage, tables: _Tables, t_shift: float) -> tuple[int, int]:
+    """Offset and count of the stage's recovery devices in ``data``: trigger codes, trigger values
+    (time triggers counted from ``t_shift`` after liftoff), lags, inflation times, drag areas."""
+    devices = st.recovery
+    if not devices:
+        return 0, 0
+    values = [d.trigger_value - (t_shift if d.code == Trigger.TIME else 0.0) for d in devices]
+    at = tables.add([float(d.code) for d in devices], values, [d.lag for d in devices],
+                    [d.inflation_time for d in devices], [d.drag_area for d in devices])
+    return at, len(devices)
+
+
 def _stage_row(i: int, st: Stage, m_ign: float, g0: float, tables: _Tables,
                warn: list[str]) -> tuple[tuple[float | int, ...], float]:
     """Stage ``i``'s record (the fields of :data:`STAGE`, in order) and its ideal speed change [m/s]."""
@@ -111,7 +124,9 @@ def _stage_row(i: int, st: Stage, m_ign: float, g0: float, tables: _Tables,
         ap0, apn = tables.add(prog.time, np.radians(prog.elevation), np.radians(prog.azimuth)), len(prog.time)
     burnt_mass = min(th.burnt, st.propellant_mass)
     dv = st.isp * g0 * math.log(m_ign / (m_ign - burnt_mass)) if burnt_mass > 0 else 0.0
-    row = (st.isp, st.area, m_ign, thrust, th.burn_time, st.ignition_delay, cd, cv0, cvn, dr0, drn, drstep, ap0, apn)
+    rc0, rcn = _recovery_rows(st, tables, 0.0)
+    row = (st.isp, st.area, m_ign, thrust, th.burn_time, st.ignition_delay, cd, cv0, cvn, dr0, drn, drstep, ap0, apn,
+           rc0, rcn)
     return row, dv
 
 
@@ -216,3 +231,27 @@ def pack(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings:
                   east0=axes.east, omega=(e["wx"], e["wy"], e["wz"]))
     return Packed(env=env, frame=frame, values=values, tab=tab, stages=stages, data=tables.array(),
                   warnings=tuple(warn), delta_v=dv)
+
+
+def pack_spent(pk: Packed, stage: Stage, index: int, mass: float, t_sep: float,
+               state: tuple[float, float, float, float, float, float]) -> Packed:
+    """The run of the spent stage ``index`` (0 = bottom) from its separation to the ground.
+
+    The stage (structure and unburnt propellant, ``mass`` [kg]) is released at time ``t_sep``
+    [s] at ``state`` (position from the pad and ground velocity, pad frame) with no thrust, its
+    own reference area and power-off drag, and its own recovery devices (their time triggers
+    still counted from liftoff).  The run's clock starts at separation; it ends at impact, or
+    at once when the stage is in orbit.
+    """
+    tables = _Tables()
+    tables.parts, tables.size = [pk.data], len(pk.data)
+    rc0, rcn = _recovery_rows(stage, tables, t_sep)
+    st = pk.stages[index:index + 1].copy()
+    st["m0"], st["thrust"], st["tburn"], st["delay"], st["cvn"], st["apn"] = mass, 0.0, 0.0, 0.0, 0, 0
+    st["rc0"], st["rcn"] = rc0, rcn
+    env = pk.env.copy()
+    env["start"] = True
+    env["s_px"], env["s_py"], env["s_pz"], env["s_vx"], env["s_vy"], env["s_vz"] = state
+    env["until"] = int(Until.ORBIT)
+    env["t_max"] = max(float(env["t_max"][0]) - t_sep, 1e-3)
+    return pk._replace(env=env, stages=st, data=tables.array(), warnings=())

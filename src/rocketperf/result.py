@@ -122,6 +122,49 @@ def _state(e: Event) -> dict[str, float]:
 
 
 @dataclass(frozen=True)
+class Deployment:
+    """What happened to one recovery device (times [s] after liftoff; inf / nan: it did not).
+
+    ``opening_load`` [N] is Knacke's estimate ``C_x q C_D S`` at deployment
+    (:func:`rocketperf.models.recovery.opening_load`).
+    """
+
+    name: str
+    stage: int
+    trigger: str
+    trigger_time: float
+    deploy_time: float
+    open_time: float
+    altitude: float
+    speed: float
+    dynamic_pressure: float
+    drag_area: float
+    opening_load: float
+
+    @property
+    def deployed(self) -> bool:
+        return math.isfinite(self.deploy_time)
+
+    def as_dict(self) -> dict[str, Any]:
+        """JSON form (None for what did not happen)."""
+        d: dict[str, Any] = {k: getattr(self, k) for k in self.__dataclass_fields__}
+        return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in d.items()}
+
+
+def landing(imp: Event | None) -> dict[str, Any] | None:
+    """JSON form of where and how a body comes down: the point (downrange, crossrange, east,
+    north [m], latitude, longitude [deg]), the time, the descent rate (the downward speed [m/s])
+    and the horizontal speed over the ground [m/s]."""
+    if imp is None:
+        return None
+    t = imp.track_dict()
+    down = -imp.speed * math.sin(imp.flight_path_angle)
+    return {"time": imp.time, "downrange": imp.downrange, "crossrange": t["crossrange"], "east": t["east"],
+            "north": t["north"], "latitude": t["latitude"], "longitude": t["longitude"],
+            "descent_rate": down, "horizontal_speed": imp.speed * math.cos(imp.flight_path_angle)}
+
+
+@dataclass(frozen=True)
 class Maximum:
     time: float
     value: float
@@ -214,6 +257,10 @@ class Flight:
     frame: Frame | None = None
     output_step: float = math.nan
     status: str = "ok"
+    recovery: tuple[Deployment, ...] = ()
+    spent: tuple[Flight, ...] = ()  # the spent stages, each flown from its separation to the ground
+    spent_stage: int | None = None  # this flight's stage (1 = bottom) when it is a spent stage
+    separation_time: float = math.nan  # [s] after liftoff, of a spent stage
     _derived: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
 
     @classmethod
@@ -304,6 +351,14 @@ class Flight:
             "final_position": self.final.track_dict(),
             "impact_point": None if imp is None else {"downrange": imp.downrange, **{
                 k: v for k, v in imp.track_dict().items() if k not in ("kind", "time", "heading")}},
+            "landing": landing(imp),
+            "recovery": [d.as_dict() for d in self.recovery],
+            "spent_stages": [{"stage": s.spent_stage, "separation_time": s.separation_time,
+                              "status": s.status, "in_orbit": s.orbit is not None and s.orbit.in_orbit,
+                              "apogee": None if s.apogee is None else {"time": s.apogee.time,
+                                                                       "altitude": s.apogee.altitude},
+                              "landing": landing(s.impact),
+                              "recovery": [d.as_dict() for d in s.recovery]} for s in self.spent],
             "planet": dict(self.planet),
             "warnings": list(self.warnings),
         }

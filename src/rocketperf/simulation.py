@@ -12,14 +12,15 @@ import numpy as np
 
 from rocketperf.dynamics import AUX_NAMES, V_HOLD
 from rocketperf.errors import InputError
-from rocketperf.flight import IGNITION, LIFTOFF, X_DOWNRANGE, Status, fly
+from rocketperf.flight import BURNOUT, IGNITION, LIFTOFF, SEPARATION, X_DOWNRANGE, Status, fly
 from rocketperf.models import frame as fr
 from rocketperf.models.frame import Frame
 from rocketperf.models.orbit import cutoff_elements
+from rocketperf.models.recovery import opening_load
 from rocketperf.models.site import InFlight, Launch, Planet, Site
 from rocketperf.models.vehicle import Vehicle
-from rocketperf.pack import Packed, pack
-from rocketperf.result import Event, Flight, Maximum, Orbit, event_of
+from rocketperf.pack import Packed, pack, pack_spent
+from rocketperf.result import Deployment, Event, Flight, Maximum, Orbit, event_of
 from rocketperf.settings import Settings
 
 #: ``Flight.status`` of each :class:`Status`.
@@ -171,15 +172,64 @@ def simulate(vehicle: Vehicle, site: Site | None = None, launch: Launch | None =
 def flight_of(pk: Packed, vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings: Settings,
               start: InFlight | None = None) -> Flight:
     """Fly packed data and build the :class:`Flight` (the second half of :func:`simulate`)."""
+    flight = _flight(pk, vehicle, launch, planet, settings, start)
+    if settings.until != "impact" or len(vehicle.stages) == 1:
+        return flight
+    spent = tuple(_spent_flights(pk, flight, vehicle, launch, planet, settings))
+    flight.__dict__["spent"] = spent
+    return flight
+
+
+def _spent_flights(pk: Packed, flight: Flight, vehicle: Vehicle, launch: Launch, planet: Planet,
+                   settings: Settings) -> list[Flight]:
+    """Every stage that separated, flown from its separation to the ground (or into orbit)."""
+    out = []
+    rows = flight.event_rows
+    for i, r in enumerate(rows):
+        if r[0] != SEPARATION or i == 0 or rows[i - 1][0] != BURNOUT:
+            continue
+        k = int(r[1]) - 1  # the stage that separated (0 = bottom): the event names the next one
+        burnout, t_sep = rows[i - 1], r[2]
+        state = (burnout[8], burnout[9], burnout[10], burnout[11], burnout[12], burnout[13])
+        sub = pack_spent(pk, vehicle.stages[k], k, burnout[3] - r[3], t_sep, state)
+        f = _flight(sub, vehicle, launch, planet, settings, None, t_sep, k)
+        label = f"stage {k + 1}" + (f" ({vehicle.stages[k].name})" if vehicle.stages[k].name else "")
+        if f.warnings:
+            flight.__dict__["warnings"] = flight.warnings + tuple(f"spent {label}: {w}" for w in f.warnings)
+        out.append(f)
+    return out
+
+
+def _deployments(R: np.ndarray, devices: tuple[Any, ...], stage: int, t0: float) -> tuple[Deployment, ...]:
+    """The core's recovery records as :class:`Deployment` (times shifted by ``t0``)."""
+    out = []
+    for dev, (_, t_trig, t_dep, t_open, q, h, v) in zip(devices, R.view(np.float64).reshape(-1, 7).tolist(),
+                                                         strict=True):
+        out.append(Deployment(name=dev.name, stage=stage, trigger=dev.trigger, trigger_time=t_trig + t0,
+                              deploy_time=t_dep + t0, open_time=t_open + t0, altitude=h if math.isfinite(t_dep)
+                              else math.nan, speed=v if math.isfinite(t_dep) else math.nan, dynamic_pressure=q,
+                              drag_area=dev.drag_area, opening_load=opening_load(dev.opening_factor, q,
+                                                                                 dev.drag_area)))
+    return tuple(out)
+
+
+def _flight(pk: Packed, vehicle: Vehicle, launch: Launch, planet: Planet, settings: Settings,
+            start: InFlight | None, t0: float = 0.0, spent: int | None = None) -> Flight:
+    """Fly packed data; a spent stage (``spent``, 0 = bottom) has its times shifted by ``t0``."""
     env = pk.values
-    T, Y, X, KS, E, FIN, ST = run_packed(pk)
+    T, Y, X, KS, E, FIN, ST, R = run_packed(pk)
     (mv_t, mv, mm_t, mm, mq_t, mq, ma_t, ma, rhs, steps, rejected, status, n_events, out_step,
      cut, *cutoff) = ST.view(np.float64).tolist()
     rhs, steps, rejected, status, n_events = int(rhs), int(steps), int(rejected), int(status), int(n_events)
     frame = pk.frame
     rows = E.view(np.float64).reshape(-1, len(E.dtype.names or ())).tolist()
-    final = event_of(FIN.view(np.float64).tolist(), frame, "final")
-    lifted = start is not None or any(r[0] == LIFTOFF for r in rows)
+    fin = FIN.view(np.float64).tolist()
+    if spent is not None:  # on the clock of the whole flight, without the release's ignition and burnout
+        rows = [[r[0], spent + 1, r[2] + t0, *r[3:]] for r in rows if r[0] not in (IGNITION, BURNOUT)]
+        fin[2] += t0
+        T = T + t0
+    final = event_of(fin, frame, "final")
+    lifted = start is not None or spent is not None or any(r[0] == LIFTOFF for r in rows)
     if status == Status.INTERRUPTED:
         raise KeyboardInterrupt
     err = _failure(vehicle, status, final.time, settings, lifted, final.speed, env.v_limit)
@@ -194,12 +244,15 @@ def flight_of(pk: Packed, vehicle: Vehicle, site: Site, launch: Launch, planet: 
                         f"the run stopped there")
     if n_events > len(E):
         warnings.append(f"{n_events} events; the first {len(E)} are listed")
-    if len(vehicle.stages) > 1:
+    if len(vehicle.stages) > 1 and spent is None:
         warnings += _descending_ignitions([event_of(r, frame) for r in rows if r[0] == IGNITION], launch, vehicle)
     orbit = _orbit(env, *cutoff) if cut else None
     series = _series(T, Y, X, KS, env, frame)
+    k = len(vehicle.stages) - 1 if spent is None else spent
+    if spent is not None:
+        series = (*series[:2], np.full(len(T), k + 1), *series[3:])
     return Flight.make(
-        name=vehicle.name, method=settings.method, time=T, states=series[0], aux=series[1],
+        name=vehicle.name if spent is None else f"{vehicle.name} stage {k + 1}", method=settings.method, time=T, states=series[0], aux=series[1],
         stage=series[2], radius=series[3], inertial_speed=series[4],
         event_rows=rows, max_speed=Maximum(mv_t, mv), max_mach=Maximum(mm_t, mm),
         max_dynamic_pressure=Maximum(mq_t, mq), max_acceleration=Maximum(ma_t, ma),
@@ -207,7 +260,8 @@ def flight_of(pk: Packed, vehicle: Vehicle, site: Site, launch: Launch, planet: 
         orbit=orbit, warnings=tuple(warnings),
         counts={"rhs_evaluations": rhs, "steps": steps, "rejected": rejected},
         position=series[5], velocity=series[6], offset=series[7], frame=frame, output_step=out_step,
-        status=STATUS_NAMES[status])
+        status=STATUS_NAMES[status], recovery=_deployments(R, vehicle.stages[k].recovery, k + 1, t0), spent=(),
+        spent_stage=None if spent is None else k + 1, separation_time=t0 if spent is not None else math.nan)
 
 
 def _empty(*shape: int) -> np.ndarray:

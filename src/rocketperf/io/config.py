@@ -27,6 +27,7 @@ from rocketperf.models.aero import Aero, ConstantCD, DragProfile
 from rocketperf.models.attitude import AttitudeProgram
 from rocketperf.models.limits import plausible
 from rocketperf.models.propulsion import ConstantThrust, Propulsion, ThrustCurve, ThrustToWeight
+from rocketperf.models.recovery import RecoveryDevice
 from rocketperf.models.site import Launch, Planet, Site
 from rocketperf.models.vehicle import Stage, Vehicle
 from rocketperf.models.wind import REFERENCES, Wind
@@ -282,6 +283,35 @@ def _area(values: Mapping[str, Any], src: _Source, section: str) -> float:
                   diameter=values["diameter"])
 
 
+def _recovery(values: Mapping[str, Any], src: _Source, section: str) -> tuple[RecoveryDevice, ...]:
+    """The stage's ``[[stage.recovery]]`` tables as devices."""
+    tables = values.get("recovery", [])
+    if not isinstance(tables, list) or not all(isinstance(t, dict) for t in tables):
+        raise InputError(f"{src.at(section, 'recovery')}: expected [[stage.recovery]] tables (one per device, "
+                         f"after the [[stage]] that carries them), got {shown(tables)}")
+    out = []
+    for j, table in enumerate(tables, start=1):
+        where = f"{section}, recovery {j}"
+        dev = _values(table, "recovery", src, where)
+        if "cd" not in dev:
+            raise InputError(f"{src.at(where, 'cd')}: missing; a recovery device needs cd and one of "
+                             f"diameter or area")
+        if ("diameter" in dev) == ("area" in dev):
+            raise InputError(f"{src.at(where)}: give exactly one of diameter or area (the canopy's "
+                             f"reference area)")
+        area = dev.pop("area") if "area" in dev else _model(Stage.area_from_diameter, src.at(where), ("diameter",),
+                                                            diameter=dev.pop("diameter"))
+        trigger = dev.get("trigger", "apogee")
+        for key, needs in (("altitude", "altitude"), ("time", "time")):
+            if key in dev and trigger != needs:
+                raise InputError(f"{src.at(where, key)}: only used with trigger = {needs!r} (the trigger is "
+                                 f"{trigger!r})")
+        if trigger in ("altitude", "time") and trigger not in dev:
+            raise InputError(f"{src.at(where, trigger)}: missing; trigger = {trigger!r} needs {trigger}")
+        out.append(_model(RecoveryDevice, src.at(where), SECTIONS["recovery"], area=area, **dev))
+    return tuple(out)
+
+
 def _stage(index: int, table: Mapping[str, Any], src: _Source) -> Stage:
     """One [[stage]] table (``index`` 1 = bottom) as a :class:`Stage`."""
     section = f"stage {index}"
@@ -298,7 +328,8 @@ def _stage(index: int, table: Mapping[str, Any], src: _Source) -> Stage:
     parts = {"area": _area(values, src, section),
              "propulsion": _propulsion(values, motor, src, section),
              "aero": _aero(values, src, section),
-             "attitude_program": _program(values, src, section)}
+             "attitude_program": _program(values, src, section),
+             "recovery": _recovery(values, src, section)}
     direct = {k: values[k] for k in _STAGE_FIELDS if k in values}
     return _model(Stage, src.at(section), SECTIONS["stage"], **direct, **parts)
 
@@ -341,6 +372,10 @@ def load_vehicle(spec: str | os.PathLike[str]) -> RunConfig:
     path = resolve_vehicle(spec)
     src = _Source(path, source_label(path))
     doc = _read_toml(path, src.label)
+    if "recovery" in doc:
+        raise InputError(f"{src.at('', 'recovery')}: a recovery device belongs to a stage: write "
+                         f"[[stage.recovery]] after the [[stage]] that carries it (the last stage's "
+                         f"devices bring the main body down)")
     check_keys(doc, [*TOP_KEYS, *TABLES], lambda key: src.at("", key))
     name = _text_key(doc, "name", src, path.stem)
     _text_key(doc, "description", src, "")

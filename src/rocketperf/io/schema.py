@@ -49,12 +49,17 @@ SECTIONS: dict[str, dict[str, str]] = {
               "structure_mass": "mass", "propellant_mass": "mass", "payload_mass": "mass",
               "ignition_delay": "time", "motor": PATH, "motor_name": TEXT, "thrust": "force",
               "thrust_to_weight": NUMBER, "drag": PATH, "cd": NUMBER, "thrust_scale": NUMBER,
-              "burn_time_scale": NUMBER, "cd_scale": NUMBER, "attitude_program": RAW},
+              "burn_time_scale": NUMBER, "cd_scale": NUMBER, "attitude_program": RAW, "recovery": RAW},
+    # [[stage.recovery]]: the devices of the stage above it in the file (models/recovery.py)
+    "recovery": {"name": TEXT, "cd": NUMBER, "diameter": "length", "area": "area", "trigger": TEXT,
+                 "altitude": "length", "time": "time", "lag": "time", "inflation_time": "time",
+                 "opening_factor": NUMBER},
 }
 
-#: Tables a file may hold: the sections above (``stage`` as ``[[stage]]``) and the
-#: raw ``[dispersions]`` table of the Monte Carlo study.
-TABLES: tuple[str, ...] = (*SECTIONS, "dispersions")
+#: Tables a file may hold: the sections above (``stage`` as ``[[stage]]``; ``recovery`` only
+#: inside a stage, as ``[[stage.recovery]]``) and the raw ``[dispersions]`` table of the Monte
+#: Carlo study.
+TABLES: tuple[str, ...] = (*(k for k in SECTIONS if k != "recovery"), "dispersions")
 
 #: Groups of stage keys of which exactly one must be given.
 STAGE_ONE_OF: tuple[tuple[str, ...], ...] = (

@@ -20,6 +20,7 @@ from rocketperf.models.propulsion import (
     ThrustToWeight,
     curve_burn_time,
 )
+from rocketperf.models.recovery import RecoveryDevice
 
 #: The quantity of :data:`rocketperf.models.limits.LIMITS` of each number of a :class:`Stage`.
 _STAGE_LIMITS = {"isp": "isp", "area": "area", "structure_mass": "structure mass",
@@ -44,6 +45,8 @@ class Stage:
         stretches a thrust curve in time at constant total impulse.
     attitude_program : AttitudeProgram or None  the body axis against time since ignition,
         instead of the vehicle's attitude mode while this stage flies (models/attitude.py)
+    recovery : tuple of RecoveryDevice  what brings this stage down (the last stage's: the main
+        body; a lower stage's: the spent stage after separation; models/recovery.py)
     """
 
     name: str = ""
@@ -59,6 +62,7 @@ class Stage:
     burn_time_scale: float = 1.0
     cd_scale: float = 1.0
     attitude_program: AttitudeProgram | None = None
+    recovery: tuple[RecoveryDevice, ...] = ()
 
     def __post_init__(self) -> None:
         w = f"stage {self.name}" if self.name else "stage"
@@ -71,6 +75,9 @@ class Stage:
             plausible(f"{w}: {key}", getattr(self, key), quantity)
         if self.attitude_program is not None and not isinstance(self.attitude_program, AttitudeProgram):
             raise InputError(f"{w}: attitude_program must be an AttitudeProgram, got {self.attitude_program!r}")
+        object.__setattr__(self, "recovery", tuple(self.recovery))
+        if not all(isinstance(d, RecoveryDevice) for d in self.recovery):
+            raise InputError(f"{w}: recovery must be RecoveryDevice objects, got {self.recovery!r}")
 
     @staticmethod
     def area_from_diameter(diameter: float) -> float:
