@@ -12,6 +12,7 @@ from importlib.metadata import version as _version
 from rocketperf.errors import InputError
 from rocketperf.models.aero import ConstantCD, DragProfile
 from rocketperf.models.propulsion import ConstantThrust, ThrustCurve, ThrustToWeight
+from rocketperf.models.recovery import RecoveryDevice
 from rocketperf.models.site import InFlight, Launch, Planet, Site
 from rocketperf.models.vehicle import Stage, Vehicle
 from rocketperf.result import Event, Flight, Orbit
@@ -33,6 +34,7 @@ __all__ = [
     "Launch",
     "Orbit",
     "Planet",
+    "RecoveryDevice",
     "Settings",
     "Site",
     "Stage",
