@@ -180,7 +180,7 @@ def _active(ev: int, md: Record) -> bool:
     if ev == APOGEE:
         return not md.apogee_done and not md.in_orbit
     if ev == TRIGGER:
-        return md.rec_past and md.rec_alt > -math.inf
+        return bool(md.rec_past and md.rec_alt > -math.inf)
     return ev == IMPACT
 
 

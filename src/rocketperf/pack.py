@@ -93,8 +93,8 @@ def _recovery_rows(st: Stage, tables: _Tables, t_shift: float) -> tuple[int, int
     if not devices:
         return 0, 0
     values = [d.trigger_value - (t_shift if d.code == Trigger.TIME else 0.0) for d in devices]
-    at = tables.add([float(d.code) for d in devices], values, [d.lag for d in devices],
-                    [d.inflation_time for d in devices], [d.drag_area for d in devices])
+    at = tables.add(np.array([float(d.code) for d in devices]), np.array(values), np.array([d.lag for d in devices]),
+                    np.array([d.inflation_time for d in devices]), np.array([d.drag_area for d in devices]))
     return at, len(devices)
 
 

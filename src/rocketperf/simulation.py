@@ -183,7 +183,8 @@ def flight_of(pk: Packed, vehicle: Vehicle, site: Site, launch: Launch, planet: 
 def _spent_flights(pk: Packed, flight: Flight, vehicle: Vehicle, launch: Launch, planet: Planet,
                    settings: Settings) -> list[Flight]:
     """Every stage that separated, flown from its separation to the ground (or into orbit)."""
-    out = []
+    out: list[Flight] = []
+    notes: list[str] = []
     rows = flight.event_rows
     for i, r in enumerate(rows):
         if r[0] != SEPARATION or i == 0 or rows[i - 1][0] != BURNOUT:
@@ -192,11 +193,19 @@ def _spent_flights(pk: Packed, flight: Flight, vehicle: Vehicle, launch: Launch,
         burnout, t_sep = rows[i - 1], r[2]
         state = (burnout[8], burnout[9], burnout[10], burnout[11], burnout[12], burnout[13])
         sub = pack_spent(pk, vehicle.stages[k], k, burnout[3] - r[3], t_sep, state)
-        f = _flight(sub, vehicle, launch, planet, settings, None, t_sep, k)
-        label = f"stage {k + 1}" + (f" ({vehicle.stages[k].name})" if vehicle.stages[k].name else "")
-        if f.warnings:
-            flight.__dict__["warnings"] = flight.warnings + tuple(f"spent {label}: {w}" for w in f.warnings)
+        label = f"spent stage {k + 1}" + (f" ({vehicle.stages[k].name})" if vehicle.stages[k].name else "")
+        try:
+            f = _flight(sub, vehicle, launch, planet, settings, None, t_sep, k)
+        except FlightError as err:
+            notes.append(f"{label}: not flown to the ground: {err}")
+            continue
+        notes += [f"{label}: {w}" for w in f.warnings]
+        if f.impact is None and not (f.orbit is not None and f.orbit.in_orbit):
+            notes.append(f"{label}: still in the air at t = {f.final.time:.6g} s (max_time); its landing "
+                         f"point is unknown")
         out.append(f)
+    if notes:  # the main flight is not yet shared: its warnings gain the spent stages'
+        flight.__dict__["warnings"] = flight.warnings + tuple(notes)
     return out
 
 

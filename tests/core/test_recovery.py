@@ -78,7 +78,7 @@ def _reference(v0: float, h0: float, lag: float, t_inf: float, cda_d: float, alt
         return a
 
     def rhs(t: float, y: np.ndarray, t_main: float) -> list[float]:
-        h, v = y
+        _h, v = y
         return [v, -G0 - 0.5 * RHO * area(t, t_main) * v * abs(v) / M]
 
     opts = {"rtol": 1e-12, "atol": 1e-12, "method": "DOP853"}
@@ -87,14 +87,14 @@ def _reference(v0: float, h0: float, lag: float, t_inf: float, cda_d: float, alt
     for t_next in (t_dep, t_dep + t_inf):
         sol = solve_ivp(rhs, (t, t_next), y, args=(math.inf,), **opts)
         y, t = sol.y[:, -1], t_next
-    main = lambda t, y, _: y[0] - alt_main  # noqa: E731
+    main = lambda t, y, _: y[0] - alt_main
     main.terminal, main.direction = True, -1
     sol = solve_ivp(rhs, (t, 1e5), y, args=(math.inf,), events=main, **opts)
     t_main, y = sol.t_events[0][0], sol.y_events[0][0]
     t = t_main
     sol = solve_ivp(rhs, (t, t_main + t_inf_m), y, args=(t_main,), **opts)
     y, t = sol.y[:, -1], t_main + t_inf_m
-    ground = lambda t, y, _: y[0]  # noqa: E731
+    ground = lambda t, y, _: y[0]
     ground.terminal, ground.direction = True, -1
     sol = solve_ivp(rhs, (t, 1e5), y, args=(t_main,), events=ground, **opts)
     return {"t_ap": t_ap, "t_dep": t_dep, "h_dep": h0 + v0 * v0 / (2 * G0) - 0.5 * G0 * lag ** 2,
@@ -155,12 +155,12 @@ def test_descent_under_wind_drifts_downwind_as_an_independent_integration():
     k = 0.5 * RHO * chute.drag_area / M
 
     def rhs(t: float, y: np.ndarray) -> list[float]:
-        e, n, h, ve, vn, vu = y
+        _e, _n, _h, ve, vn, vu = y
         ae, an, au = ve - we, vn - wn, vu
         va = math.sqrt(ae * ae + an * an + au * au)
         return [ve, vn, vu, -k * va * ae, -k * va * an, -G0 - k * va * au]
 
-    ground = lambda t, y: y[2]  # noqa: E731
+    ground = lambda t, y: y[2]
     ground.terminal, ground.direction = True, -1
     sol = solve_ivp(rhs, (0.0, 1e4), [0.0, 0.0, h0, 0.0, 0.0, 0.0], events=ground, rtol=1e-12, atol=1e-12,
                     method="DOP853")
