@@ -273,11 +273,12 @@ def montecarlo_csv(mc: MonteCarlo, results: tuple[str, ...]) -> str:
     """One row a flight: its number, the sampled inputs, the results and the failure (if any):
     its kind (``failure_kind``, as :meth:`MonteCarlo.failed` groups them) and its message."""
     names = list(mc.inputs)
+    columns = [mc.names.index(r) for r in results]
     kinds = mc.failure_kinds or ("",) * mc.n
     lines = [",".join(["flight", *names, *results, "failure_kind", "failure"])]
     for i in range(mc.n):
         cells = [str(i)] + [repr(float(mc.inputs[k][i])) for k in names]
-        cells += ["" if not np.isfinite(x) else repr(float(x)) for x in mc.results[i]]
+        cells += ["" if not np.isfinite(x) else repr(float(x)) for x in mc.results[i, columns]]
         cells.append(kinds[i])
         cells.append('"' + mc.failures[i].replace('"', "'") + '"' if mc.failures[i] else "")
         lines.append(",".join(cells))

@@ -106,7 +106,7 @@ def _failures(mc: MonteCarlo) -> str:
 
 def study(args: argparse.Namespace, cfg: RunConfig) -> int:
     """The Monte Carlo study of ``cfg`` with the options of ``args``; prints it."""
-    from rocketperf.studies.montecarlo import PERCENTILES, RESULTS, Base, run_montecarlo
+    from rocketperf.studies.montecarlo import PERCENTILES, Base, run_montecarlo
     dispersions = _dispersions(args, cfg)
     extra = [] if args.dispersions is None else [args.dispersions]
     outputs = declare_outputs(args, cfg, files=["csv"], folders=["plot"], inputs=extra)
@@ -114,7 +114,7 @@ def study(args: argparse.Namespace, cfg: RunConfig) -> int:
     mc = run_montecarlo(base, dispersions, args.n, seed=args.seed, jobs=_jobs(args.jobs),
                         progress=_Progress(not args.json))
     if args.csv is not None:
-        outputs.put(args.csv, "--csv", montecarlo_csv(mc, RESULTS))
+        outputs.put(args.csv, "--csv", montecarlo_csv(mc, mc.names))
     if args.plot is not None:
         from rocketperf.plots import plot_montecarlo
         with outputs.staging_folder(args.plot, "--plot") as folder:

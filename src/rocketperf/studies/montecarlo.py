@@ -31,14 +31,25 @@ from rocketperf.models.wind import Wind, speed_direction
 from rocketperf.settings import Settings
 from rocketperf.simulation import FlightError, PreflightError, flight_of, preflight
 from rocketperf.studies import SEED_LIMIT
+from rocketperf.studies.landing import ELLIPSE_PROBABILITIES, Ellipse, landing_ellipse
 
 STAGE_KEYS = ("structure_mass", "propellant_mass", "payload_mass", "isp", "ignition_delay",
               "thrust_scale", "burn_time_scale", "cd_scale")
 OTHER_KEYS = ("launch.elevation", "launch.rail_length", "launch.turn_altitude", "launch.azimuth",
               "site.temperature", "site.density", "site.pressure", "wind.speed", "wind.direction")
-#: Results kept for each flight, in order (impact point: over the ground from the pad, [m]).
+#: Results kept for each flight, in order (impact point: over the ground from the pad, [m]; the
+#: landing's latitude and longitude [deg] and descent rate [m/s]).  A vehicle of several stages
+#: adds the landing point of each spent stage (:func:`result_names`).
 RESULTS = ("apogee", "apogee_time", "max_speed", "max_mach", "max_dynamic_pressure",
-           "impact_downrange", "perigee_altitude", "impact_crossrange", "impact_east", "impact_north")
+           "impact_downrange", "perigee_altitude", "impact_crossrange", "impact_east", "impact_north",
+           "landing_latitude", "landing_longitude", "descent_rate")
+
+
+def result_names(n_stages: int) -> tuple[str, ...]:
+    """:data:`RESULTS` and ``stage<k>_landing_east``, ``stage<k>_landing_north`` [m] of each
+    spent stage k (1 = bottom) of a vehicle of ``n_stages``."""
+    spent = [f"stage{k}_landing_{c}" for k in range(1, n_stages) for c in ("east", "north")]
+    return (*RESULTS, *spent)
 PERCENTILES = (1, 5, 50, 95, 99)
 #: The most flights a worker is sent at once: small enough that Ctrl-C, which lets the running
 #: chunks finish, stops a study within a fraction of a second.
@@ -214,7 +225,7 @@ def fly_one(base: Base) -> tuple[np.ndarray, Failure | None]:
     :func:`~rocketperf.simulation.flight_of`), as ``fly`` does; a sampled input that a
     model refuses (a negative mass) is a failure of kind :data:`BAD_INPUT`.
     """
-    row = np.full(len(RESULTS), np.nan)
+    row = np.full(len(result_names(len(base.vehicle.stages))), np.nan)
     try:
         pk = preflight(base.vehicle, base.site, base.launch, base.planet, base.settings)
         f = flight_of(pk, base.vehicle, base.site, base.launch, base.planet, base.settings)
@@ -230,6 +241,13 @@ def fly_one(base: Base) -> tuple[np.ndarray, Failure | None]:
     if imp is not None:
         row[5] = imp.downrange
         row[7], row[8], row[9] = imp.crossrange, imp.east, imp.north
+        row[10], row[11] = math.degrees(imp.latitude), math.degrees(imp.longitude)
+        row[12] = -imp.speed * math.sin(imp.flight_path_angle)
+    for s in f.spent:
+        land = s.impact
+        if land is not None and s.spent_stage is not None:
+            j = len(RESULTS) + 2 * (s.spent_stage - 1)
+            row[j], row[j + 1] = land.east, land.north
     if f.orbit is not None and base.planet.mu > 0:
         row[6] = f.orbit.perigee_altitude
     if f.status == "step_limit":
@@ -276,7 +294,7 @@ def worker_context() -> BaseContext:
 def _run_chunk(bounds: tuple[int, int]) -> tuple[int, np.ndarray, list[Failure | None]]:
     lo, hi = bounds
     base, samples = _JOB["base"], _JOB["samples"]
-    rows = np.full((hi - lo, len(RESULTS)), np.nan)
+    rows = np.full((hi - lo, len(result_names(len(base.vehicle.stages)))), np.nan)
     why: list[Failure | None] = [None] * (hi - lo)
     for j, i in enumerate(range(lo, hi)):
         try:
@@ -298,9 +316,23 @@ class MonteCarlo:
     results: np.ndarray  # (n, len(RESULTS)); NaN where a flight has no such value
     failures: tuple[str, ...]  # the message of each failed flight; "" for a good flight
     failure_kinds: tuple[str, ...] = ()  # the kind of each failed flight (Failure.kind); ""
+    names: tuple[str, ...] = RESULTS  # the columns of results (result_names)
 
     def column(self, name: str) -> np.ndarray:
-        return self.results[:, RESULTS.index(name)]
+        return self.results[:, self.names.index(name)]
+
+    def landing_ellipses(self) -> dict[str, list[Ellipse]]:
+        """The dispersion ellipses (:data:`ELLIPSE_PROBABILITIES`) of the good flights' landing
+        points: ``"main"`` (the last stage) and ``"stage <k>"`` for each spent stage."""
+        ok = np.array([not w for w in self.failures], dtype=bool)
+        bodies = {"main": ("impact_east", "impact_north")}
+        for k in range(1, (len(self.names) - len(RESULTS)) // 2 + 1):
+            bodies[f"stage {k}"] = (f"stage{k}_landing_east", f"stage{k}_landing_north")
+        out: dict[str, list[Ellipse]] = {}
+        for body, (ce, cn) in bodies.items():
+            found = [landing_ellipse(self.column(ce)[ok], self.column(cn)[ok], p) for p in ELLIPSE_PROBABILITIES]
+            out[body] = [e for e in found if e is not None]
+        return out
 
     def _kinds(self) -> tuple[str, ...]:
         return self.failure_kinds or self.failures
@@ -324,7 +356,7 @@ class MonteCarlo:
     def statistics(self) -> dict[str, dict[str, float] | None]:
         ok = np.array([not w for w in self.failures], dtype=bool)
         out: dict[str, dict[str, float] | None] = {}
-        for j, name in enumerate(RESULTS):
+        for j, name in enumerate(self.names):
             x = self.results[ok, j]
             x = x[np.isfinite(x)]
             if not len(x) or (name == "perigee_altitude" and not np.any(x > 0)):
@@ -341,7 +373,8 @@ class MonteCarlo:
                 "flights_per_second": self.n / self.wall_time if self.wall_time > 0 else None,
                 "dispersed": list(self.inputs), "statistics": self.statistics(),
                 "failed": sum(self.failed().values()), "failures": self.failed(),
-                "failure_examples": self.failure_examples()}
+                "failure_examples": self.failure_examples(),
+                "landing_ellipses": {k: [e.as_dict() for e in v] for k, v in self.landing_ellipses().items()}}
 
 
 def run_montecarlo(base: Base, dispersions: list[Dispersion], n: int, seed: int | None = None,
@@ -355,7 +388,8 @@ def run_montecarlo(base: Base, dispersions: list[Dispersion], n: int, seed: int 
     jobs = max(1, min(jobs or os.cpu_count() or 1, n))
     t0 = time.perf_counter()
     samples = sample(base, dispersions, n, seed)
-    results = np.full((n, len(RESULTS)), np.nan)
+    names = result_names(len(base.vehicle.stages))
+    results = np.full((n, len(names)), np.nan)
     failures: list[Failure | None] = [None] * n
     size = max(1, min(CHUNK, n // (8 * jobs) or 1))
     chunks = [(lo, min(n, lo + size)) for lo in range(0, n, size)]
@@ -368,7 +402,7 @@ def run_montecarlo(base: Base, dispersions: list[Dispersion], n: int, seed: int 
             progress(done, n)
     return MonteCarlo(n=n, seed=seed, jobs=jobs, wall_time=time.perf_counter() - t0, inputs=samples,
                       results=results, failures=tuple(f.message if f else "" for f in failures),
-                      failure_kinds=tuple(f.kind if f else "" for f in failures))
+                      failure_kinds=tuple(f.kind if f else "" for f in failures), names=names)
 
 
 def _check_seed(seed: object) -> None:
