@@ -13,7 +13,7 @@ import numpy as np
 
 from rocketperf.io.config import RunConfig
 from rocketperf.io.units import UNITS
-from rocketperf.result import Flight
+from rocketperf.result import Flight, landing
 
 if TYPE_CHECKING:  # the studies (scipy) are imported by the commands that run them
     from rocketperf.studies.compare import Comparison
@@ -112,11 +112,46 @@ def _maxima(flight: Flight, show: _Shown) -> list[str]:
     return lines
 
 
+def _where(land: dict[str, float], show: _Shown) -> str:
+    unit = show.label("length")
+    return (f"{show(land['east'], 'length')} {unit} east, {show(land['north'], 'length')} {unit} north of the pad "
+            f"(lat {land['latitude']:.6f}, lon {land['longitude']:.6f} deg)")
+
+
+def _descent(flight: Flight, title: str, show: _Shown) -> list[str]:
+    """Its recovery devices and its landing (nothing when it has neither)."""
+    lines = []
+    for d in flight.recovery:
+        name = f"{title} {d.name or d.trigger}"
+        if not d.deployed:
+            lines.append(f"{name:<22}not deployed")
+            continue
+        lines.append(f"{name:<22}{d.trigger} at {d.trigger_time:.2f} s, deployed at {d.deploy_time:.2f} s "
+                     f"({show(d.altitude, 'length')} {show.label('length')}, {show(d.speed, 'speed')} "
+                     f"{show.label('speed')}, q {show(d.dynamic_pressure, 'pressure', '.3f')} "
+                     f"{show.label('pressure')}), open at {d.open_time:.2f} s, opening load ~{d.opening_load:.4g} N")
+    land = landing(flight.impact)
+    if land is not None and (flight.recovery or flight.spent_stage is not None or flight.spent):
+        lines.append(f"{title + ' landing':<22}{land['time']:.2f} s, {_where(land, show)}, descent "
+                     f"{show(land['descent_rate'], 'speed')} {show.label('speed')}")
+    return lines
+
+
 def human_report(flight: Flight, cfg: RunConfig, units: str) -> str:
-    """The readable summary of ``fly``: header, event table, apogee and maxima."""
+    """The readable summary of ``fly``: header, event table, apogee and maxima, and the
+    recovery and landing of the main body and of each spent stage."""
     show = _Shown(units)
     head = f"{flight.name}  ({cfg.label}, method {flight.method})"
-    return "\n".join([head, "", *_event_table(flight, show), "", *_maxima(flight, show)])
+    descent = _descent(flight, "body", show)
+    for s in flight.spent:
+        title = f"stage {s.spent_stage}"
+        more = _descent(s, title, show)
+        if s.impact is None:
+            more.append(f"{title + ' landing':<22}" + ("in orbit" if s.orbit is not None and s.orbit.in_orbit
+                                                       else "still in the air at the end of the run"))
+        descent += more
+    return "\n".join([head, "", *_event_table(flight, show), "", *_maxima(flight, show),
+                      *(["", *descent] if descent else [])])
 
 
 def flight_csv(flight: Flight, columns: str = "standard") -> str:

@@ -17,6 +17,7 @@ from rocketperf.cli._common import (
     vehicle_parent,
     warn,
 )
+from rocketperf.kml import flight_kml
 from rocketperf.report import CSV_SETS, DISPLAY, flight_csv, human_report
 
 
@@ -28,6 +29,8 @@ def _arguments(parser: argparse.ArgumentParser) -> None:
     out.add_argument("--columns", choices=list(CSV_SETS), default="standard",
                      help="CSV columns: standard (the 14 of docs/cli.md) or all (adds the 3-D track: "
                           "crossrange, east, north, latitude, longitude, heading, air speed, wind)")
+    out.add_argument("--kml", type=Path, metavar="PATH",
+                     help="write the trajectories, deployments and landing points as KML (Google Earth)")
     out.add_argument("--units", choices=list(DISPLAY), default="si",
                      help="units of the readable summary (JSON and CSV are always SI)")
 
@@ -35,13 +38,16 @@ def _arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     """Fly a vehicle and print its events, apogee and maxima."""
     cfg = load_run(args)
-    outputs = declare_outputs(args, cfg, files=["csv"], folders=["plot"])
+    outputs = declare_outputs(args, cfg, files=["csv", "kml"], folders=["plot"])
     flight = fly_run(cfg)
     warn(flight.warnings)
     notes = []
     if args.csv is not None:
         outputs.put(args.csv, "--csv", flight_csv(flight, args.columns))
         notes.append(f"time series written to {'standard output' if str(args.csv) == '-' else args.csv}")
+    if args.kml is not None:
+        outputs.put(args.kml, "--kml", flight_kml(flight, cfg.site.altitude))
+        notes.append(f"KML written to {'standard output' if str(args.kml) == '-' else args.kml}")
     if args.plot is not None:
         from rocketperf.plots import plot_flight, plot_trajectory_curved  # matplotlib only now
         with outputs.staging_folder(args.plot, "--plot") as folder:

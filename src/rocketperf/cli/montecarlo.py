@@ -43,6 +43,8 @@ def _arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--jobs", type=positive_int, help=f"worker processes (default and most: the "
                                                           f"{CORES} cores)")
     parser.add_argument("--csv", type=Path, metavar="PATH", help="one row per flight: inputs and results")
+    parser.add_argument("--kml", type=Path, metavar="PATH",
+                        help="every landing point and the landing dispersion ellipses as KML (Google Earth)")
 
 
 #: The most flights of one study: their inputs and results stay in memory (~100 bytes each).
@@ -104,17 +106,32 @@ def _failures(mc: MonteCarlo) -> str:
     return "\n".join(lines)
 
 
+def _ellipses(mc: MonteCarlo) -> list[str]:
+    """One line a landing dispersion ellipse."""
+    lines = []
+    for body, found in mc.landing_ellipses().items():
+        for e in found:
+            lines.append(f"landing {body}: {100 * e.probability:g} % ellipse centred {e.east:.1f} m east, "
+                         f"{e.north:.1f} m north, semi-axes {e.semi_major:.1f} m x {e.semi_minor:.1f} m, "
+                         f"major axis at {e.azimuth:.1f} deg")
+    return lines
+
+
 def study(args: argparse.Namespace, cfg: RunConfig) -> int:
     """The Monte Carlo study of ``cfg`` with the options of ``args``; prints it."""
     from rocketperf.studies.montecarlo import PERCENTILES, Base, run_montecarlo
     dispersions = _dispersions(args, cfg)
     extra = [] if args.dispersions is None else [args.dispersions]
-    outputs = declare_outputs(args, cfg, files=["csv"], folders=["plot"], inputs=extra)
+    outputs = declare_outputs(args, cfg, files=["csv", "kml"], folders=["plot"], inputs=extra)
     base = Base(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, cfg.settings)
     mc = run_montecarlo(base, dispersions, args.n, seed=args.seed, jobs=_jobs(args.jobs),
                         progress=_Progress(not args.json))
     if args.csv is not None:
         outputs.put(args.csv, "--csv", montecarlo_csv(mc, mc.names))
+    if args.kml is not None:
+        from rocketperf.kml import montecarlo_kml
+        outputs.put(args.kml, "--kml", montecarlo_kml(mc, cfg.vehicle.name, cfg.site.latitude, cfg.site.longitude,
+                                                      cfg.planet.radius + cfg.site.altitude))
     if args.plot is not None:
         from rocketperf.plots import plot_montecarlo
         with outputs.staging_folder(args.plot, "--plot") as folder:
@@ -128,6 +145,7 @@ def study(args: argparse.Namespace, cfg: RunConfig) -> int:
                     f"({mc.n / mc.wall_time:,.0f} flights/s, {mc.jobs} jobs, seed {mc.seed})",
                     "dispersed: " + ", ".join(d.name for d in dispersions),
                     montecarlo_table(mc, PERCENTILES),
+                    *_ellipses(mc),
                     _failures(mc)]),
          outputs)
     return 0

@@ -265,3 +265,18 @@ def heading(r: np.ndarray, v: np.ndarray, pole: tuple[float, float, float], east
     vertical = np.hypot(ve, vn) <= 1e-9 * speed
     out[vertical | (speed == 0.0)] = azimuth % (2.0 * math.pi)
     return out
+
+
+def ground_point(latitude: float, longitude: float, east: np.ndarray, north: np.ndarray,
+                 r_site: float) -> tuple[np.ndarray, np.ndarray]:
+    """[rad] latitude and longitude of the points ``east``, ``north`` [m] of a pad at
+    ``latitude``, ``longitude`` [rad]: the inverse of :func:`ground_offsets` (the destination at
+    great-circle distance ``hypot(east, north)`` over the sphere of radius ``r_site`` along the
+    bearing ``atan2(east, north)``; Snyder, *Map Projections - A Working Manual*, 1987, Eqs. 5-5, 5-6)."""
+    e, n = np.asarray(east, dtype=float), np.asarray(north, dtype=float)
+    c = np.hypot(e, n) / r_site
+    bearing = np.arctan2(e, n)
+    s0, c0 = math.sin(latitude), math.cos(latitude)
+    lat = np.arcsin(np.clip(s0 * np.cos(c) + c0 * np.sin(c) * np.cos(bearing), -1.0, 1.0))
+    lon = longitude + np.arctan2(np.sin(bearing) * np.sin(c) * c0, np.cos(c) - s0 * np.sin(lat))
+    return lat, (lon + math.pi) % (2.0 * math.pi) - math.pi

@@ -53,7 +53,8 @@ class Ellipse:
         major = np.array([math.sin(th), math.cos(th)])  # east, north of the major axis
         minor = np.array([math.cos(th), -math.sin(th)])
         pts = (self.semi_major * np.cos(a))[:, None] * major + (self.semi_minor * np.sin(a))[:, None] * minor
-        return np.array([self.east, self.north]) + pts
+        out: np.ndarray = np.array([self.east, self.north]) + pts
+        return out
 
 
 def landing_ellipse(east: np.ndarray, north: np.ndarray, probability: float) -> Ellipse | None:
