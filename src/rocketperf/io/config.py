@@ -27,7 +27,7 @@ from rocketperf.models.aero import Aero, ConstantCD, DragProfile
 from rocketperf.models.attitude import AttitudeProgram
 from rocketperf.models.limits import plausible
 from rocketperf.models.propulsion import ConstantThrust, Propulsion, ThrustCurve, ThrustToWeight
-from rocketperf.models.recovery import RecoveryDevice
+from rocketperf.models.recovery import TRIGGERS, RecoveryDevice
 from rocketperf.models.site import Launch, Planet, Site
 from rocketperf.models.vehicle import Stage, Vehicle
 from rocketperf.models.wind import REFERENCES, Wind
@@ -302,6 +302,9 @@ def _recovery(values: Mapping[str, Any], src: _Source, section: str) -> tuple[Re
         area = dev.pop("area") if "area" in dev else _model(Stage.area_from_diameter, src.at(where), ("diameter",),
                                                             diameter=dev.pop("diameter"))
         trigger = dev.get("trigger", "apogee")
+        if trigger not in TRIGGERS:
+            raise InputError(f"{src.at(where, 'trigger')}: got {trigger!r}; choose one of {', '.join(TRIGGERS)}"
+                             f"{suggestion(trigger, TRIGGERS)}")
         for key, needs in (("altitude", "altitude"), ("time", "time")):
             if key in dev and trigger != needs:
                 raise InputError(f"{src.at(where, key)}: only used with trigger = {needs!r} (the trigger is "
