@@ -100,12 +100,9 @@ def montecarlo_kml(mc: MonteCarlo, name: str, latitude: float, longitude: float,
     lat0, lon0 = math.radians(latitude), math.radians(longitude)
     ok = np.array([not w for w in mc.failures], dtype=bool)
     ellipses = mc.landing_ellipses()
-    for body in ellipses:
+    for body, (e_col, n_col) in mc.landing_columns().items():
         folder = ET.SubElement(doc, "Folder")
         ET.SubElement(folder, "name").text = body
-        k = body.split()[-1]
-        e_col, n_col = ("impact_east", "impact_north") if body == "main" else (f"stage{k}_landing_east",
-                                                                              f"stage{k}_landing_north")
         east, north = mc.column(e_col)[ok], mc.column(n_col)[ok]
         keep = np.isfinite(east) & np.isfinite(north)
         lat, lon = ground_point(lat0, lon0, east[keep], north[keep], r_site)

@@ -12,11 +12,11 @@ import numpy as np
 
 from rocketperf.dynamics import AUX_NAMES, V_HOLD
 from rocketperf.errors import InputError
-from rocketperf.flight import BURNOUT, IGNITION, LIFTOFF, SEPARATION, X_DOWNRANGE, Status, fly
+from rocketperf.flight import APOGEE, BURNOUT, IGNITION, IMPACT, LIFTOFF, SEPARATION, X_DOWNRANGE, Status, fly
 from rocketperf.models import frame as fr
 from rocketperf.models.frame import Frame
 from rocketperf.models.orbit import cutoff_elements
-from rocketperf.models.recovery import opening_load
+from rocketperf.models.recovery import RecoveryDevice, opening_load
 from rocketperf.models.site import InFlight, Launch, Planet, Site
 from rocketperf.models.vehicle import Vehicle
 from rocketperf.pack import Packed, pack, pack_spent
@@ -209,7 +209,7 @@ def _spent_flights(pk: Packed, flight: Flight, vehicle: Vehicle, launch: Launch,
     return out
 
 
-def _deployments(R: np.ndarray, devices: tuple[Any, ...], stage: int, t0: float) -> tuple[Deployment, ...]:
+def _deployments(R: np.ndarray, devices: tuple[RecoveryDevice, ...], stage: int, t0: float) -> tuple[Deployment, ...]:
     """The core's recovery records as :class:`Deployment` (times shifted by ``t0``)."""
     out = []
     for dev, (_, t_trig, t_dep, t_open, q, h, v) in zip(devices, R.view(np.float64).reshape(-1, 7).tolist(),
@@ -220,6 +220,25 @@ def _deployments(R: np.ndarray, devices: tuple[Any, ...], stage: int, t0: float)
                               drag_area=dev.drag_area, opening_load=opening_load(dev.opening_factor, q,
                                                                                  dev.drag_area)))
     return tuple(out)
+
+
+def _recovery_warnings(deployments: tuple[Deployment, ...], devices: tuple[RecoveryDevice, ...],
+                       rows: list[list[float]]) -> list[str]:
+    """A warning for a device that never deployed, and for an altitude trigger above the apogee
+    (it deployed at the apogee)."""
+    out = []
+    tops = [r[6] for r in rows if r[0] == APOGEE]
+    top = max(tops) if tops else math.nan
+    landed = any(r[0] == IMPACT for r in rows)
+    for d, dev in zip(deployments, devices, strict=True):
+        name = f"stage {d.stage} recovery {dev.name or dev.trigger!r}"
+        if not d.deployed and landed:
+            out.append(f"{name}: never deployed (trigger {dev.trigger}, lag {dev.lag:g} s); it came down "
+                       f"without it: check the trigger and the lag")
+        elif dev.trigger == "altitude" and dev.altitude > top:
+            out.append(f"{name}: its trigger altitude {dev.altitude:g} m is above the apogee ({top:.1f} m "
+                       f"above the site): it deployed at the apogee; lower it or use trigger = 'apogee'")
+    return out
 
 
 def _flight(pk: Packed, vehicle: Vehicle, launch: Launch, planet: Planet, settings: Settings,
@@ -258,6 +277,9 @@ def _flight(pk: Packed, vehicle: Vehicle, launch: Launch, planet: Planet, settin
     orbit = _orbit(env, *cutoff) if cut else None
     series = _series(T, Y, X, KS, env, frame)
     k = len(vehicle.stages) - 1 if spent is None else spent
+    deployments = _deployments(R, vehicle.stages[k].recovery, k + 1, t0)
+    if deployments:
+        warnings += _recovery_warnings(deployments, vehicle.stages[k].recovery, rows)
     if spent is not None:
         series = (*series[:2], np.full(len(T), k + 1), *series[3:])
     return Flight.make(
@@ -269,7 +291,7 @@ def _flight(pk: Packed, vehicle: Vehicle, launch: Launch, planet: Planet, settin
         orbit=orbit, warnings=tuple(warnings),
         counts={"rhs_evaluations": rhs, "steps": steps, "rejected": rejected},
         position=series[5], velocity=series[6], offset=series[7], frame=frame, output_step=out_step,
-        status=STATUS_NAMES[status], recovery=_deployments(R, vehicle.stages[k].recovery, k + 1, t0), spent=(),
+        status=STATUS_NAMES[status], recovery=deployments, spent=(),
         spent_stage=None if spent is None else k + 1, separation_time=t0 if spent is not None else math.nan)
 
 

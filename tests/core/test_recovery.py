@@ -191,3 +191,20 @@ def test_landing_latitude_and_longitude_on_the_sphere():
             assert land["longitude"] == pytest.approx(lon0 + math.degrees(land["east"] / radius), abs=1e-9)
             assert land["latitude"] == pytest.approx(lat0, abs=1e-9)
         assert land["north" if frm == 180.0 else "east"] > 100.0
+
+
+def test_suspicious_triggers_are_warned_with_the_likely_fix():
+    """A main whose trigger altitude is above the apogee deploys at the apogee (v0^2 / (2 g)
+    above the start: the closed form of a drag-free climb), a timer after the landing never
+    fires: both are warned."""
+    high = RecoveryDevice(name="main", cd=1.5, area=2.0, trigger="altitude", altitude=5000.0)
+    late = RecoveryDevice(name="timer", cd=1.5, area=2.0, trigger="time", time=1e5)
+    v0, h0 = 50.0, 1000.0
+    f = _drop(_coaster(high, late), v0=v0, h0=h0)
+    main, timer = f.recovery
+    assert main.deploy_time == pytest.approx(v0 / G0, rel=1e-9)
+    assert main.altitude == pytest.approx(h0 + v0 ** 2 / (2 * G0), rel=1e-9)
+    assert not timer.deployed and math.isinf(timer.deploy_time)
+    text = " | ".join(f.warnings)
+    assert "recovery 'main': its trigger altitude 5000 m is above the apogee" in text
+    assert "recovery 'timer': never deployed" in text

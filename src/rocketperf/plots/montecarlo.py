@@ -1,4 +1,5 @@
-"""Figures of a Monte Carlo study: histograms and apogee against each dispersed input."""
+"""Figures of a Monte Carlo study: histograms, the landing points with their dispersion ellipses,
+and apogee against each dispersed input."""
 from __future__ import annotations
 
 import os
@@ -16,8 +17,9 @@ _HISTOGRAMS = {"apogee": "apogee above the site [m]", "impact_downrange": "impac
 
 
 def plot_montecarlo(mc: MonteCarlo, outdir: str | os.PathLike[str]) -> list[Path]:
-    """Write ``hist_<result>.png`` for apogee and impact downrange, and
-    ``apogee_vs_<input>.png`` for each dispersed input (a sensitivity view)."""
+    """Write ``hist_<result>.png`` for apogee and impact downrange, ``landing.png`` (see
+    :func:`plot_landings`) and ``apogee_vs_<input>.png`` for each dispersed input (a sensitivity
+    view)."""
     folder = Path(outdir)
     ok = np.array([not why for why in mc.failures], dtype=bool)
     out = []
@@ -33,6 +35,9 @@ def plot_montecarlo(mc: MonteCarlo, outdir: str | os.PathLike[str]) -> list[Path
         ax.set_xlabel(label)
         ax.set_ylabel("flights")
         out.append(save(fig, folder / f"hist_{name}.png"))
+    landing = plot_landings(mc, folder)
+    if landing is not None:
+        out.append(landing)
     apogee = mc.column("apogee")
     for name, values in mc.inputs.items():
         sel = ok & np.isfinite(apogee)
@@ -42,3 +47,32 @@ def plot_montecarlo(mc: MonteCarlo, outdir: str | os.PathLike[str]) -> list[Path
         ax.set_ylabel("apogee [m]")
         out.append(save(fig, folder / f"apogee_vs_{name.replace('.', '_')}.png"))
     return out
+
+
+def plot_landings(mc: MonteCarlo, folder: Path) -> Path | None:
+    """``landing.png``: every good flight's landing point (east, north of the pad) of the main
+    body and of each spent stage, with their dispersion ellipses; None when none landed."""
+    ok = np.array([not why for why in mc.failures], dtype=bool)
+    ellipses = mc.landing_ellipses()
+    fig, ax = new_figure(f"landing points of {mc.n} flights", (7.0, 7.0))
+    drawn = False
+    for i, (body, (e_col, n_col)) in enumerate(mc.landing_columns().items()):
+        found = ellipses[body]
+        east, north = mc.column(e_col)[ok], mc.column(n_col)[ok]
+        keep = np.isfinite(east) & np.isfinite(north)
+        if not np.any(keep):
+            continue
+        color = f"C{i}"
+        ax.plot(east[keep], north[keep], ".", markersize=3, alpha=0.6, color=color, label=body)
+        for el in found:
+            ring = el.outline()
+            ax.plot(ring[:, 0], ring[:, 1], "-", linewidth=1.0, color=color, alpha=0.8)
+        drawn = True
+    if not drawn:
+        return None
+    ax.plot([0.0], [0.0], "k^", label="pad")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("east of the pad [m]")
+    ax.set_ylabel("north of the pad [m]")
+    ax.legend(loc="best", fontsize="small", title="ellipses: 50, 90, 99 %")
+    return save(fig, folder / "landing.png")

@@ -321,15 +321,20 @@ class MonteCarlo:
     def column(self, name: str) -> np.ndarray:
         return self.results[:, self.names.index(name)]
 
-    def landing_ellipses(self) -> dict[str, list[Ellipse]]:
-        """The dispersion ellipses (:data:`ELLIPSE_PROBABILITIES`) of the good flights' landing
-        points: ``"main"`` (the last stage) and ``"stage <k>"`` for each spent stage."""
-        ok = np.array([not w for w in self.failures], dtype=bool)
+    def landing_columns(self) -> dict[str, tuple[str, str]]:
+        """The east and north columns of each body that lands: ``"main"`` (the last stage) and
+        ``"stage <k>"`` for each spent stage."""
         bodies = {"main": ("impact_east", "impact_north")}
         for k in range(1, (len(self.names) - len(RESULTS)) // 2 + 1):
             bodies[f"stage {k}"] = (f"stage{k}_landing_east", f"stage{k}_landing_north")
+        return bodies
+
+    def landing_ellipses(self) -> dict[str, list[Ellipse]]:
+        """The dispersion ellipses (:data:`ELLIPSE_PROBABILITIES`) of the good flights' landing
+        points, by body (:meth:`landing_columns`)."""
+        ok = np.array([not w for w in self.failures], dtype=bool)
         out: dict[str, list[Ellipse]] = {}
-        for body, (ce, cn) in bodies.items():
+        for body, (ce, cn) in self.landing_columns().items():
             found = [landing_ellipse(self.column(ce)[ok], self.column(cn)[ok], p) for p in ELLIPSE_PROBABILITIES]
             out[body] = [e for e in found if e is not None]
         return out
