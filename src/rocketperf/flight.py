@@ -1,11 +1,12 @@
-"""Phases and events of a flight, compiled: pad, rail, turn, burnout, staging, apogee, impact,
-orbit, max time.
+"""Phases and events of a flight, compiled: pad, rail, turn, burnout, staging, apogee, recovery
+devices (trigger, deployment, inflation), impact, orbit, max time.
 
 :func:`fly` integrates the equations of :mod:`rocketperf.dynamics` with any tableau.  Known
 discontinuities (thrust-curve breakpoints, burnout, separation, ignition, max time) are stepped
-onto exactly.  State events (liftoff, rail exit, turn, apogee, impact) are found by a sign
-change of their event function between the ends of a step and located with the Illinois
-method to 1e-10 s: on the method's own interpolant for DOP853 and RK45 (no extra steps), by
+onto exactly, and so are a recovery device's timer, deployment and full inflation.  State
+events (liftoff, rail exit, turn, apogee, a descent through a device's trigger altitude, impact)
+are found by a sign change of their event function between the ends of a step and located with
+the Illinois method to 1e-10 s: on the method's own interpolant for DOP853 and RK45 (no extra steps), by
 re-stepping from the start of the step for the fixed-step methods (so the event's state carries
 the method's own order).  The time series is the interpolant at every ``output_step`` (the
 fixed-step methods: their steps), plus the points at events, in at most ``max_points`` points:

@@ -175,14 +175,15 @@ def flight_of(pk: Packed, vehicle: Vehicle, site: Site, launch: Launch, planet: 
     flight = _flight(pk, vehicle, launch, planet, settings, start)
     if settings.until != "impact" or len(vehicle.stages) == 1:
         return flight
-    spent = tuple(_spent_flights(pk, flight, vehicle, launch, planet, settings))
-    flight.__dict__["spent"] = spent
-    return flight
+    spent, notes = _spent_flights(pk, flight, vehicle, launch, planet, settings)
+    fields = {k: v for k, v in flight.__dict__.items() if k != "_derived"}
+    return Flight.make(**{**fields, "spent": tuple(spent), "warnings": flight.warnings + tuple(notes)})
 
 
 def _spent_flights(pk: Packed, flight: Flight, vehicle: Vehicle, launch: Launch, planet: Planet,
-                   settings: Settings) -> list[Flight]:
-    """Every stage that separated, flown from its separation to the ground (or into orbit)."""
+                   settings: Settings) -> tuple[list[Flight], list[str]]:
+    """Every stage that separated, flown from its separation to the ground (or into orbit), and
+    the warnings of their flights."""
     out: list[Flight] = []
     notes: list[str] = []
     rows = flight.event_rows
@@ -204,9 +205,7 @@ def _spent_flights(pk: Packed, flight: Flight, vehicle: Vehicle, launch: Launch,
             notes.append(f"{label}: still in the air at t = {f.final.time:.6g} s (max_time); its landing "
                          f"point is unknown")
         out.append(f)
-    if notes:  # the main flight is not yet shared: its warnings gain the spent stages'
-        flight.__dict__["warnings"] = flight.warnings + tuple(notes)
-    return out
+    return out, notes
 
 
 def _deployments(R: np.ndarray, devices: tuple[RecoveryDevice, ...], stage: int, t0: float) -> tuple[Deployment, ...]:

@@ -127,6 +127,7 @@ def test_montecarlo_kml_places_each_landing_at_its_distance_from_the_pad(tmp_pat
         d = _haversine(LAT, LON, lat, lon, radius)
         assert d == pytest.approx(math.hypot(float(row["impact_east"]), float(row["impact_north"])), rel=1e-6)
         assert lat == pytest.approx(float(row["landing_latitude"]), abs=1e-9)
+    assert not any(n.startswith("stage") for n in pts)  # one stage: no spent stage
     rings = list(root.iter(f"{{{KML_NS}}}LinearRing"))
     assert len(rings) == 3
     for ring in rings:
@@ -156,3 +157,15 @@ def test_a_top_level_recovery_table_says_where_it_belongs(tmp_path: Path):
     path = write_vehicle(tmp_path, BASE + '\n[[recovery]]\ncd = 1.5\narea = 1.0\n')
     run = cli("fly", str(path))
     assert run.returncode == 2 and "write [[stage.recovery]] after the [[stage]]" in run.stderr
+
+
+def test_montecarlo_plots_the_landing_points(tmp_path: Path):
+    text = VEHICLE + '\n[dispersions]\n"wind.speed" = { low = 2.0, high = 10.0 }\n'
+    path = write_vehicle(tmp_path, text)
+    folder = tmp_path / "p"
+    run = cli("montecarlo", str(path), "-n", "6", "--seed", "1", "--jobs", "1", "--plot", str(folder), "--json")
+    assert run.returncode == 0, run.stderr
+    assert (folder / "landing.png").stat().st_size > 0
+    ellipses = json.loads(run.stdout)["landing_ellipses"]["main"]
+    assert [e["probability"] for e in ellipses] == [0.5, 0.9, 0.99]
+    assert ellipses[0]["semi_major"] < ellipses[1]["semi_major"] < ellipses[2]["semi_major"]
