@@ -69,9 +69,9 @@ def _label(i: int, stage: Stage) -> str:
 class _Tables:
     """The run's tables, appended to one flat array."""
 
-    def __init__(self) -> None:
-        self.parts: list[np.ndarray] = []
-        self.size = 0
+    def __init__(self, first: np.ndarray | None = None) -> None:
+        self.parts: list[np.ndarray] = [] if first is None else [first]
+        self.size = 0 if first is None else len(first)
 
     def add(self, *columns: np.ndarray) -> int:
         """Append the columns (of equal length) one after another; the offset of the first."""
@@ -243,8 +243,7 @@ def pack_spent(pk: Packed, stage: Stage, index: int, mass: float, t_sep: float,
     still counted from liftoff).  The run's clock starts at separation; it ends at impact, or
     at once when the stage is in orbit.
     """
-    tables = _Tables()
-    tables.parts, tables.size = [pk.data], len(pk.data)
+    tables = _Tables(pk.data)  # the run's tables, and the stage's devices after them
     rc0, rcn = _recovery_rows(stage, tables, t_sep)
     st = pk.stages[index:index + 1].copy()
     st["m0"], st["thrust"], st["tburn"], st["delay"], st["cvn"], st["apn"] = mass, 0.0, 0.0, 0.0, 0, 0
