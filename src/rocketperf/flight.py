@@ -26,6 +26,7 @@ import numpy as np
 from rocketperf._jit import Array, Record, call_int, call_void, jit, jit_inline, new_records
 from rocketperf.dynamics import (
     A_ACC,
+    A_AIR,
     A_MACH,
     A_Q,
     A_RHO,
@@ -90,7 +91,7 @@ EVENT_NAMES = tuple(k.name.lower() for k in EventKind)
 LIFTOFF, RAIL_EXIT, TURN, BURNOUT, SEPARATION, IGNITION, APOGEE, IMPACT, MAX_TIME, ORBIT, TRIGGER, DEPLOYMENT = (
     int(k) for k in EventKind)
 #: The trigger codes of :class:`rocketperf.models.recovery.Trigger`.
-ON_APOGEE, ON_ALTITUDE, ON_TIME = (int(k) for k in Trigger)
+ON_APOGEE, ON_ALTITUDE, ON_TIME, ON_BURNOUT, ON_SEPARATION = (int(k) for k in Trigger)
 OK, NO_LIFTOFF, STEP_LIMIT, STEP_UNDERFLOW, INTERRUPTED, DIVERGED = (int(s) for s in Status)
 UNTIL_APOGEE, UNTIL_BURNOUT, UNTIL_ORBIT = int(Until.APOGEE), int(Until.BURNOUT), int(Until.ORBIT)
 
@@ -127,9 +128,11 @@ CHECK_EVERY = 1024
 _BREAK, _BURNOUT, _IGNITE, _TMAX, _RECOVERY = 1, 2, 3, 4, 5
 #: What happened to each recovery device of the last stage (one record a device, floats; times
 #: inf until they happen): its state (R_WAIT ... R_OPEN), the trigger's, deployment's and full
-#: inflation's times, and the dynamic pressure, altitude and speed at deployment.
+#: inflation's times, the dynamic pressure, altitude, ground and air speed at deployment, and
+#: when it was armed (its stage's final burnout).
 REC = np.dtype([("state", np.float64), ("t_trigger", np.float64), ("t_deploy", np.float64), ("t_open", np.float64),
-                ("q", np.float64), ("altitude", np.float64), ("speed", np.float64)])
+                ("q", np.float64), ("altitude", np.float64), ("speed", np.float64), ("air_speed", np.float64),
+                ("t_armed", np.float64)])
 R_WAIT, R_ARMED, R_TRIGGERED, R_INFLATING, R_OPEN = 0, 1, 2, 3, 4
 
 
@@ -341,6 +344,8 @@ def _rec_update(md: Record, RS: np.ndarray, st: Record, data: Array) -> None:
             code = data[r0 + i]
             if code == ON_TIME:
                 nxt = min(nxt, md.t_liftoff + data[r0 + n + i])
+            elif code == ON_BURNOUT:
+                nxt = min(nxt, r.t_armed + data[r0 + n + i])
             elif not md.rec_past:
                 apo = True
             elif code == ON_ALTITUDE:
@@ -359,7 +364,8 @@ def _rec_advance(t: float, y: Array, E: np.ndarray, md: Record, RS: np.ndarray, 
         r = RS[i]
         if r.state == R_ARMED:
             code, value = data[r0 + i], data[r0 + n + i]
-            if (code == ON_TIME and md.t_liftoff + value <= t) or (
+            if (code == ON_TIME and md.t_liftoff + value <= t) or (code == ON_BURNOUT and r.t_armed + value <= t) or (
+                    code == ON_SEPARATION) or (
                     md.rec_past and (code == ON_APOGEE or (code == ON_ALTITUDE and h <= value))):
                 r.state, r.t_trigger = R_TRIGGERED, t
                 r.t_deploy = t + data[r0 + 2 * n + i]
@@ -383,19 +389,19 @@ def _rec_arm(t: float, y: Array, E: np.ndarray, md: Record, RS: np.ndarray, stag
     when descending)."""
     md.rec_armed = True
     for i in range(stages[stages.shape[0] - 1].rcn):
-        RS[i].state = R_ARMED
+        RS[i].state, RS[i].t_armed = R_ARMED, t
     if y[4] * (env.r_site + y[1]) + y[5] * y[2] + y[6] * y[3] < 0.0:
         md.rec_past = True
     _rec_advance(t, y, E, md, RS, stages, env, data)
 
 
 @jit
-def _rec_dynamic_pressure(t: float, q: float, md: Record, RS: np.ndarray) -> None:
-    """The dynamic pressure at the deployments of time t."""
+def _rec_air(t: float, q: float, va: float, md: Record, RS: np.ndarray) -> None:
+    """The dynamic pressure and air speed at the deployments of time t."""
     md.rec_q = False
     for i in range(RS.shape[0]):
         if RS[i].t_deploy == t and RS[i].state >= R_INFLATING:
-            RS[i].q = q
+            RS[i].q, RS[i].air_speed = q, va
 
 
 @jit
@@ -647,6 +653,7 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
     for i in range(RS.shape[0]):
         RS[i].t_trigger = RS[i].t_deploy = RS[i].t_open = math.inf
         RS[i].q = math.nan
+        RS[i].air_speed = math.nan
     if env.start:  # released in flight (air launch, or a coast test): no pad, no rail
         y[1], y[2], y[3], y[4], y[5], y[6] = env.s_px, env.s_py, env.s_pz, env.s_vx, env.s_vy, env.s_vz
         md.phase = FREE
@@ -672,7 +679,7 @@ def fly(env_rec: np.ndarray, tab: Tab, stages: np.ndarray,
             n_rhs += 1
             changed = False
             if md.rec_q:
-                _rec_dynamic_pressure(t, aux[A_Q], md, RS)
+                _rec_air(t, aux[A_Q], aux[A_AIR], md, RS)
             _track(t, y, aux, S)
             if record:
                 RT, RY, RX, RK, nrec, halved = _push(RT, RY, RX, RK, nrec, t, y, aux, _unwrap(y, env, md),

@@ -92,11 +92,16 @@ def flight_kml(flight: Flight, site_altitude: float) -> str:
     return _text(root)
 
 
-def montecarlo_kml(mc: MonteCarlo, name: str, latitude: float, longitude: float, r_site: float) -> str:
+def montecarlo_kml(mc: MonteCarlo, name: str, latitude: float, longitude: float, r_site: float,
+                   nominal: Flight | None = None, site_altitude: float = 0.0) -> str:
     """Every good flight's landing point (main body and spent stages) and the landing dispersion
     ellipses, on the ground around a pad at ``latitude``, ``longitude`` [deg]; ``r_site`` [m] the
-    radius of the ground."""
+    radius of the ground; and the ``nominal`` flight's trajectories (3-D, absolute altitude)."""
     root, doc = _document(f"{name}: {mc.n} flights")
+    if nominal is not None:
+        _track(doc, "nominal trajectory", nominal, site_altitude)
+        for s in nominal.spent:
+            _track(doc, f"nominal stage {s.spent_stage} trajectory", s, site_altitude)
     lat0, lon0 = math.radians(latitude), math.radians(longitude)
     ok = np.array([not w for w in mc.failures], dtype=bool)
     ellipses = mc.landing_ellipses()

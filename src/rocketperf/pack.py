@@ -239,7 +239,7 @@ def pack_spent(pk: Packed, stage: Stage, index: int, mass: float, t_sep: float,
 
     The stage (structure and unburnt propellant, ``mass`` [kg]) is released at time ``t_sep``
     [s] at ``state`` (position from the pad and ground velocity, pad frame) with no thrust, its
-    own reference area and power-off drag, and its own recovery devices (their time triggers
+    own reference area and power-off drag (or its ``descent_cd``), and its own recovery devices (their time triggers
     still counted from liftoff).  The run's clock starts at separation; it ends at impact, or
     at once when the stage is in orbit.
     """
@@ -248,6 +248,8 @@ def pack_spent(pk: Packed, stage: Stage, index: int, mass: float, t_sep: float,
     st = pk.stages[index:index + 1].copy()
     st["m0"], st["thrust"], st["tburn"], st["delay"], st["cvn"], st["apn"] = mass, 0.0, 0.0, 0.0, 0, 0
     st["rc0"], st["rcn"] = rc0, rcn
+    if stage.descent_cd is not None:  # its own descent CD instead of its drag table
+        st["cd"], st["drn"] = stage.descent_cd, 0
     env = pk.env.copy()
     env["start"] = True
     env["s_px"], env["s_py"], env["s_pz"], env["s_vx"], env["s_vy"], env["s_vz"] = state

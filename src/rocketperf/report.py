@@ -103,7 +103,16 @@ def _maxima(flight: Flight, show: _Shown) -> list[str]:
             value = format(m["value"], fmt)
         else:
             value = f"{show(m['value'], kind, fmt)} {show.label(kind)}"
-        lines.append(f"{title:<22}{value} at {m['time']:.2f} s")
+        g = f" ({m['g']:.1f} g)" if key == "max_acceleration" else ""
+        lines.append(f"{title:<22}{value} at {m['time']:.2f} s{g}")
+    o = s["overview"]
+    if o["rail_exit_speed"] is not None:
+        lines.append(f"{'rail exit speed':<22}{show(o['rail_exit_speed'], 'speed')} {show.label('speed')}")
+    if o["optimum_ejection_delay"] is not None:
+        lines.append(f"{'optimum delay':<22}{o['optimum_ejection_delay']:.2f} s from burnout to apogee")
+    if o["flight_time"] is not None:
+        lines.append(f"{'ground hit':<22}{show(o['ground_hit_speed'], 'speed')} {show.label('speed')} "
+                     f"after {o['flight_time']:.2f} s of flight")
     if flight.orbit is not None and flight.orbit.in_orbit:
         o, unit = flight.orbit, show.label("length")
         lines.append(f"{'orbit':<22}perigee {show(o.perigee_altitude, 'length')} {unit}, "
@@ -114,8 +123,9 @@ def _maxima(flight: Flight, show: _Shown) -> list[str]:
 
 def _where(land: dict[str, float], show: _Shown) -> str:
     unit = show.label("length")
-    return (f"{show(land['east'], 'length')} {unit} east, {show(land['north'], 'length')} {unit} north of the pad "
-            f"(lat {land['latitude']:.6f}, lon {land['longitude']:.6f} deg)")
+    return (f"{show(land['distance'], 'length')} {unit} from the pad at bearing {land['bearing']:.1f} deg "
+            f"({show(land['east'], 'length')} {unit} east, {show(land['north'], 'length')} {unit} north; "
+            f"lat {land['latitude']:.6f}, lon {land['longitude']:.6f} deg)")
 
 
 def _descent(flight: Flight, title: str, show: _Shown) -> list[str]:
@@ -129,11 +139,13 @@ def _descent(flight: Flight, title: str, show: _Shown) -> list[str]:
         lines.append(f"{name:<22}{d.trigger} at {d.trigger_time:.2f} s, deployed at {d.deploy_time:.2f} s "
                      f"({show(d.altitude, 'length')} {show.label('length')}, {show(d.speed, 'speed')} "
                      f"{show.label('speed')}, q {show(d.dynamic_pressure, 'pressure', '.3f')} "
-                     f"{show.label('pressure')}), open at {d.open_time:.2f} s, opening load ~{d.opening_load:.4g} N")
+                     f"{show.label('pressure')}), open at {d.open_time:.2f} s, opening load ~{d.opening_load:.4g} N, "
+                     f"descent {show(d.descent_rate, 'speed')} {show.label('speed')} under it")
     land = landing(flight.impact)
     if land is not None and (flight.recovery or flight.spent_stage is not None or flight.spent):
-        lines.append(f"{title + ' landing':<22}{land['time']:.2f} s, {_where(land, show)}, descent "
-                     f"{show(land['descent_rate'], 'speed')} {show.label('speed')}")
+        lines.append(f"{title + ' landing':<22}{land['time']:.2f} s, {_where(land, show)}, ground hit "
+                     f"{show(land['ground_hit_speed'], 'speed')} {show.label('speed')} (descent "
+                     f"{show(land['descent_rate'], 'speed')})")
     return lines
 
 

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from rocketperf._json import json_ready
+from rocketperf.constants import G0_STANDARD
 from rocketperf.dynamics import AUX_NAMES
 from rocketperf.flight import EVENT_NAMES
 from rocketperf.models import frame as fr
@@ -125,6 +126,9 @@ def _state(e: Event) -> dict[str, float]:
 class Deployment:
     """What happened to one recovery device (times [s] after liftoff; inf / nan: it did not).
 
+    ``speed`` is over the ground, ``air_speed`` relative to the air, at deployment; ``descent_rate``
+    the downward speed when the next device deploys or the body lands (the descent under it).
+
     ``opening_load`` [N] is Knacke's estimate ``C_x q C_D S`` at deployment
     (:func:`rocketperf.models.recovery.opening_load`).
     """
@@ -137,9 +141,11 @@ class Deployment:
     open_time: float
     altitude: float
     speed: float
+    air_speed: float
     dynamic_pressure: float
     drag_area: float
     opening_load: float
+    descent_rate: float = math.nan  # [m/s] downward, at the end of its phase: the next deployment or landing
 
     @property
     def deployed(self) -> bool:
@@ -153,14 +159,17 @@ class Deployment:
 
 def landing(imp: Event | None) -> dict[str, Any] | None:
     """JSON form of where and how a body comes down: the point (downrange, crossrange, east,
-    north [m], latitude, longitude [deg]), the time, the descent rate (the downward speed [m/s])
-    and the horizontal speed over the ground [m/s]."""
+    north, the distance from the pad [m] and its bearing clockwise from north; latitude,
+    longitude [deg]), the time (the flight time), the ground-hit speed, the descent rate (its
+    downward part) and the horizontal speed over the ground [m/s]."""
     if imp is None:
         return None
     t = imp.track_dict()
     down = -imp.speed * math.sin(imp.flight_path_angle)
     return {"time": imp.time, "downrange": imp.downrange, "crossrange": t["crossrange"], "east": t["east"],
-            "north": t["north"], "latitude": t["latitude"], "longitude": t["longitude"],
+            "north": t["north"], "distance": math.hypot(t["east"], t["north"]),
+            "bearing": math.degrees(math.atan2(t["east"], t["north"])) % 360.0,
+            "latitude": t["latitude"], "longitude": t["longitude"], "ground_hit_speed": imp.speed,
             "descent_rate": down, "horizontal_speed": imp.speed * math.cos(imp.flight_path_angle)}
 
 
@@ -324,6 +333,19 @@ class Flight:
         found = self.find("impact")
         return found[0] if found else None
 
+    def overview(self) -> dict[str, float | None]:
+        """What a hobby flyer looks for (OpenRocket's simulation table): the speed off the rail
+        [m/s], the optimum ejection delay (from the last burnout before the apogee to the apogee
+        [s]), the largest acceleration in g (standard g0), the ground-hit speed [m/s] and the
+        flight time [s] (to the landing)."""
+        rail, ap, imp = self.find("rail_exit"), self.apogee, self.impact
+        burnouts = [e.time for e in self.find("burnout") if ap is not None and e.time <= ap.time]
+        return {"rail_exit_speed": rail[0].speed if rail else None,
+                "optimum_ejection_delay": ap.time - max(burnouts) if ap is not None and burnouts else None,
+                "max_acceleration_g": abs(self.max_acceleration.value) / G0_STANDARD,
+                "ground_hit_speed": None if imp is None else imp.speed,
+                "flight_time": None if imp is None else imp.time}
+
     def summary(self) -> dict[str, Any]:
         """The JSON summary (stable keys; see docs/cli.md)."""
         ap = self.apogee
@@ -340,7 +362,8 @@ class Flight:
             "max_speed": mx(self.max_speed),
             "max_mach": mx(self.max_mach),
             "max_dynamic_pressure": mx(self.max_dynamic_pressure),
-            "max_acceleration": mx(self.max_acceleration),
+            "max_acceleration": {**mx(self.max_acceleration), "g": self.max_acceleration.value / G0_STANDARD},
+            "overview": self.overview(),
             "stages": [{"stage": e.stage, **_state(e)} for e in self.find("burnout")],
             "impact": None if imp is None else _state(imp),
             "events": [e.as_dict() for e in self.events],

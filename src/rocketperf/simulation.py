@@ -5,6 +5,7 @@ Carlo see only :class:`~rocketperf.result.Flight` and its named parts.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Any
 
@@ -12,7 +13,18 @@ import numpy as np
 
 from rocketperf.dynamics import AUX_NAMES, V_HOLD
 from rocketperf.errors import InputError
-from rocketperf.flight import APOGEE, BURNOUT, IGNITION, IMPACT, LIFTOFF, SEPARATION, X_DOWNRANGE, Status, fly
+from rocketperf.flight import (
+    APOGEE,
+    BURNOUT,
+    DEPLOYMENT,
+    IGNITION,
+    IMPACT,
+    LIFTOFF,
+    SEPARATION,
+    X_DOWNRANGE,
+    Status,
+    fly,
+)
 from rocketperf.models import frame as fr
 from rocketperf.models.frame import Frame
 from rocketperf.models.orbit import cutoff_elements
@@ -190,7 +202,9 @@ def _spent_flights(pk: Packed, flight: Flight, vehicle: Vehicle, launch: Launch,
     for i, r in enumerate(rows):
         if r[0] != SEPARATION or i == 0 or rows[i - 1][0] != BURNOUT:
             continue
-        k = int(r[1]) - 1  # the stage that separated (0 = bottom): the event names the next one
+        k = int(r[1]) - 1  # the stage that separated (0 = bottom; the event names it 1-based)
+        if not vehicle.stages[k].fly_to_ground:
+            continue
         burnout, t_sep = rows[i - 1], r[2]
         state = (burnout[8], burnout[9], burnout[10], burnout[11], burnout[12], burnout[13])
         sub = pack_spent(pk, vehicle.stages[k], k, burnout[3] - r[3], t_sep, state)
@@ -211,13 +225,34 @@ def _spent_flights(pk: Packed, flight: Flight, vehicle: Vehicle, launch: Launch,
 def _deployments(R: np.ndarray, devices: tuple[RecoveryDevice, ...], stage: int, t0: float) -> tuple[Deployment, ...]:
     """The core's recovery records as :class:`Deployment` (times shifted by ``t0``)."""
     out = []
-    for dev, (_, t_trig, t_dep, t_open, q, h, v) in zip(devices, R.view(np.float64).reshape(-1, 7).tolist(),
-                                                         strict=True):
+    for dev, (_, t_trig, t_dep, t_open, q, h, v, va, _) in zip(devices, R.view(np.float64).reshape(-1, 9).tolist(),
+                                                                strict=True):
+        done = math.isfinite(t_dep)
         out.append(Deployment(name=dev.name, stage=stage, trigger=dev.trigger, trigger_time=t_trig + t0,
-                              deploy_time=t_dep + t0, open_time=t_open + t0, altitude=h if math.isfinite(t_dep)
-                              else math.nan, speed=v if math.isfinite(t_dep) else math.nan, dynamic_pressure=q,
+                              deploy_time=t_dep + t0, open_time=t_open + t0, altitude=h if done else math.nan,
+                              speed=v if done else math.nan, air_speed=va, dynamic_pressure=q,
                               drag_area=dev.drag_area, opening_load=opening_load(dev.opening_factor, q,
                                                                                  dev.drag_area)))
+    return tuple(out)
+
+
+def _descent_rates(deployments: tuple[Deployment, ...], rows: list[list[float]],
+                   r_site: float) -> tuple[Deployment, ...]:
+    """Each deployed device with the downward speed at the end of its phase: at the next (later)
+    deployment, or at landing (the impact's event)."""
+    ends = {r[2]: r for r in rows if r[0] in (DEPLOYMENT, IMPACT)}
+    times = sorted(t for t in ends if ends[t][0] == DEPLOYMENT)
+    landing = next((r[2] for r in rows if r[0] == IMPACT), math.inf)
+    out = []
+    for d in deployments:
+        t_end = next((t for t in times if t > d.deploy_time), landing) if d.deployed else math.inf
+        r = ends.get(t_end)
+        if r is None:
+            out.append(d)
+            continue
+        rx, ry, rz = r_site + r[8], r[9], r[10]
+        down = -(r[11] * rx + r[12] * ry + r[13] * rz) / math.sqrt(rx * rx + ry * ry + rz * rz)
+        out.append(dataclasses.replace(d, descent_rate=down))
     return tuple(out)
 
 
@@ -278,6 +313,7 @@ def _flight(pk: Packed, vehicle: Vehicle, launch: Launch, planet: Planet, settin
     k = len(vehicle.stages) - 1 if spent is None else spent
     deployments = _deployments(R, vehicle.stages[k].recovery, k + 1, t0)
     if deployments:
+        deployments = _descent_rates(deployments, rows, env.r_site)
         warnings += _recovery_warnings(deployments, vehicle.stages[k].recovery, rows)
     if spent is not None:
         series = (*series[:2], np.full(len(T), k + 1), *series[3:])

@@ -129,7 +129,7 @@ def test_montecarlo_kml_places_each_landing_at_its_distance_from_the_pad(tmp_pat
         assert lat == pytest.approx(float(row["landing_latitude"]), abs=1e-9)
     assert not any(n.startswith("stage") for n in pts)  # one stage: no spent stage
     rings = list(root.iter(f"{{{KML_NS}}}LinearRing"))
-    assert len(rings) == 3
+    assert len(rings) == 4
     for ring in rings:
         c = ring.findtext("k:coordinates", namespaces=NS).split()
         assert c[0] == c[-1]
@@ -143,6 +143,9 @@ def test_montecarlo_kml_places_each_landing_at_its_distance_from_the_pad(tmp_pat
     ('lag = "1 s"\n', 'lag = "-1 s"\n', "lag"),
     ('lag = "1 s"\n', 'altitude = "300 m"\n', "only used with trigger = 'altitude'"),
     ('lag = "1 s"\n', 'lga = "1 s"\n', "unknown key; did you mean 'lag'?"),
+    ('lag = "1 s"\n', 'cd_s = "2 m^2"\n', "key cd: not with cd_s"),
+    ('lag = "1 s"\n', 'trigger = "separation"\n', "'separation' on the last stage, which never separates"),
+    ('lag = "1 s"\n', 'delay = "3 s"\n', "only used with trigger = 'burnout'"),
 ])
 def test_bad_recovery_input_is_one_line_naming_the_key(tmp_path: Path, old: str, new: str, message: str):
     path = write_vehicle(tmp_path, VEHICLE.replace(old, new, 1))
@@ -151,6 +154,24 @@ def test_bad_recovery_input_is_one_line_naming_the_key(tmp_path: Path, old: str,
     assert run.returncode == 2 and message in run.stderr, run.stderr
     assert len(run.stderr.strip().splitlines()) == 1 and "Traceback" not in run.stderr
     assert not out.exists()
+
+
+def test_cd_s_and_the_overview(tmp_path: Path):
+    """A drag area cd_s; the overview of a hobby flight: speed off the rail, optimum delay,
+    acceleration in g, ground hit, flight time (each the summary's own event or maximum)."""
+    text = VEHICLE.replace('cd = 1.3\ndiameter = "0.6 m"\n', 'cd_s = "0.4 m^2"\n')
+    run = cli("fly", str(write_vehicle(tmp_path, text)), "--json")
+    assert run.returncode == 0, run.stderr
+    out = json.loads(run.stdout)
+    assert out["recovery"][0]["drag_area"] == pytest.approx(0.4)
+    o = out["overview"]
+    rail = next(e for e in out["events"] if e["kind"] == "rail_exit")
+    burnout = next(e for e in out["events"] if e["kind"] == "burnout")
+    assert o["rail_exit_speed"] == rail["speed"]
+    assert o["optimum_ejection_delay"] == pytest.approx(out["apogee"]["time"] - burnout["time"])
+    assert o["max_acceleration_g"] == pytest.approx(out["max_acceleration"]["value"] / 9.80665)
+    assert o["flight_time"] == out["landing"]["time"] and o["ground_hit_speed"] == out["landing"]["ground_hit_speed"]
+    assert out["landing"]["distance"] == pytest.approx(math.hypot(out["landing"]["east"], out["landing"]["north"]))
 
 
 def test_a_top_level_recovery_table_says_where_it_belongs(tmp_path: Path):
@@ -167,5 +188,5 @@ def test_montecarlo_plots_the_landing_points(tmp_path: Path):
     assert run.returncode == 0, run.stderr
     assert (folder / "landing.png").stat().st_size > 0
     ellipses = json.loads(run.stdout)["landing_ellipses"]["main"]
-    assert [e["probability"] for e in ellipses] == [0.5, 0.9, 0.99]
-    assert ellipses[0]["semi_major"] < ellipses[1]["semi_major"] < ellipses[2]["semi_major"]
+    assert [e["probability"] for e in ellipses] == [0.5, 0.9, 0.95, 0.99]
+    assert ellipses[0]["semi_major"] < ellipses[1]["semi_major"] < ellipses[2]["semi_major"] < ellipses[3]["semi_major"]

@@ -91,6 +91,7 @@ def _reference(v0: float, h0: float, lag: float, t_inf: float, cda_d: float, alt
     main.terminal, main.direction = True, -1
     sol = solve_ivp(rhs, (t, 1e5), y, args=(math.inf,), events=main, **opts)
     t_main, y = sol.t_events[0][0], sol.y_events[0][0]
+    v_main = -y[1]
     t = t_main
     sol = solve_ivp(rhs, (t, t_main + t_inf_m), y, args=(t_main,), **opts)
     y, t = sol.y[:, -1], t_main + t_inf_m
@@ -98,7 +99,7 @@ def _reference(v0: float, h0: float, lag: float, t_inf: float, cda_d: float, alt
     ground.terminal, ground.direction = True, -1
     sol = solve_ivp(rhs, (t, 1e5), y, args=(t_main,), events=ground, **opts)
     return {"t_ap": t_ap, "t_dep": t_dep, "h_dep": h0 + v0 * v0 / (2 * G0) - 0.5 * G0 * lag ** 2,
-            "v_dep": G0 * lag, "t_main": t_main, "t_land": sol.t_events[0][0], "v_land": -sol.y_events[0][0][1]}
+            "v_dep": G0 * lag, "t_main": t_main, "v_main": v_main, "t_land": sol.t_events[0][0], "v_land": -sol.y_events[0][0][1]}
 
 
 def test_dual_deployment_triggers_lag_and_inflation_against_an_independent_integration():
@@ -119,6 +120,9 @@ def test_dual_deployment_triggers_lag_and_inflation_against_an_independent_integ
     # Knacke's opening load with C_x = 1.7 (Table 5-1, flat circular, infinite mass)
     assert d.opening_load == pytest.approx(1.7 * 0.5 * RHO * ref["v_dep"] ** 2 * drogue.drag_area, rel=1e-8)
     assert m.trigger_time == pytest.approx(ref["t_main"], rel=1e-9)
+    # the descent under each device: the drogue's when the main deploys, the main's at landing
+    assert d.descent_rate == pytest.approx(ref["v_main"], rel=1e-7)
+    assert m.descent_rate == pytest.approx(ref["v_land"], rel=1e-7)
     assert m.altitude == pytest.approx(500.0, abs=1e-6)
     land = f.summary()["landing"]
     assert land["time"] == pytest.approx(ref["t_land"], rel=1e-8)
@@ -208,3 +212,70 @@ def test_suspicious_triggers_are_warned_with_the_likely_fix():
     text = " | ".join(f.warnings)
     assert "recovery 'main': its trigger altitude 5000 m is above the apogee" in text
     assert "recovery 'timer': never deployed" in text
+
+
+def test_quasi_steady_descent_in_an_exponential_atmosphere():
+    """Test 1, second part: in rho = rho0 exp(-z / H) a canopy descends at the local terminal
+    speed v(h) = sqrt(2 m g / (rho(h) C_D S)) (quasi-steady: the error is ~ v^2 / (2 g H), 0.1 %
+    here), within 0.5 % from 8 km to 500 m."""
+    rho0, scale = 1.225, 8500.0
+    site = Site(altitude=0.0, atmosphere="exponential", sea_level_density=rho0, scale_height=scale)
+    chute = RecoveryDevice(cd_s=30.0, trigger="time", time=0.0)
+    f = _drop(_coaster(chute), h0=9000.0, site=site)
+    sel = (f.altitude > 500.0) & (f.altitude < 8000.0)
+    v = f.speed[sel]
+    v_qs = np.sqrt(2 * M * G0 / (rho0 * np.exp(-f.altitude[sel] / scale) * chute.drag_area))
+    assert sel.sum() > 100
+    assert np.max(np.abs(v / v_qs - 1)) < 5e-3
+    # and at the ground it lands at the sea-level terminal speed (to 1e-6 after ~1 km of descent)
+    assert f.summary()["landing"]["descent_rate"] == pytest.approx(_terminal_at(rho0, 30.0), rel=5e-3)
+
+
+def _terminal_at(rho: float, cda: float) -> float:
+    return math.sqrt(2.0 * M * G0 / (rho * cda))
+
+
+def test_terminal_speed_is_reached_to_1e_6():
+    """Test 1: the descent speed tends to sqrt(2 m g / (rho C_D S)) in constant density."""
+    chute = RecoveryDevice(cd_s=12.0, trigger="time", time=0.0)
+    f = _drop(_coaster(chute), h0=2000.0)
+    assert f.impact.speed == pytest.approx(_terminal(12.0), rel=1e-6)
+
+
+def test_drift_is_wind_times_height_over_terminal_speed():
+    """Test 2: from terminal speed v_t at height h in a uniform wind w (constant density) the body
+    lands w h / v_t downwind, to 0.5 % (the lag of catching up with the air, w v_t / g, is
+    v_t^2 / (g h) = 0.1 % of it)."""
+    cda, h, w = 40.0, 2000.0, 6.0
+    vt = _terminal(cda)
+    site = Site(altitude=0.0, atmosphere="exponential", sea_level_density=RHO, scale_height=1e15,
+                wind=Wind.constant(w, 0.0))  # from the north: the drift is to the south
+    f = simulate(_coaster(RecoveryDevice(cd_s=cda, trigger="time", time=0.0)), site, Launch(elevation=90.0), FLAT,
+                 TIGHT, InFlight(speed=vt, flight_path_angle=-90.0, altitude=h))
+    land = f.summary()["landing"]
+    assert -land["north"] == pytest.approx(w * h / vt, rel=5e-3)
+    assert abs(land["east"]) < 1e-6 * h
+
+
+def test_burnout_delay_and_separation_triggers():
+    """Test 3: a burnout trigger with a 4 s delay (a motor's ejection delay) deploys at the
+    closed-form burnout time t_b = (m0 - m_f) / mdot plus 4 s (plus its lag); a booster's
+    separation trigger at t_b of the booster."""
+    from support import vertical_closed_form
+
+    ejection = RecoveryDevice(name="ejection", cd_s=1.0, trigger="burnout", delay=4.0, lag=0.5)
+    sep = RecoveryDevice(name="booster", cd_s=1.0, trigger="separation")
+    lower = stage(thrust=20000.0, structure=40.0, propellant=60.0)
+    upper = stage(thrust=3000.0, structure=10.0, propellant=15.0, payload=5.0)
+    vehicle = Vehicle(name="v", stages=(Stage(**{**lower.__dict__, "recovery": (sep,)}),
+                                        Stage(**{**upper.__dict__, "recovery": (ejection,)})))
+    f = simulate(vehicle, Site(), Launch(elevation=90.0), Planet(gravity="uniform"), TIGHT)
+    m0 = 40.0 + 60.0 + 30.0
+    tb1 = vertical_closed_form(20000.0, 197.0, m0, m0 - 60.0, G0)["tb"]
+    tb2 = tb1 + 15.0 / (3000.0 / (197.0 * G0))
+    (d,) = f.recovery
+    assert d.trigger_time == pytest.approx(tb2 + 4.0, rel=1e-12)
+    assert d.deploy_time == pytest.approx(tb2 + 4.5, rel=1e-12)
+    (s,) = f.spent
+    (b,) = s.recovery
+    assert b.deploy_time == pytest.approx(tb1, rel=1e-12) and s.separation_time == pytest.approx(tb1, rel=1e-12)

@@ -66,3 +66,41 @@ def test_a_spent_stage_under_its_own_canopy(uniform: Planet):
     assert s.impact.time - s.apogee.time == pytest.approx(t_fall, rel=1e-8)
     assert s.impact.speed == pytest.approx(vt * math.sqrt(1 - math.exp(-2 * G0 * h_ap / vt ** 2)), rel=1e-8)
     assert f.recovery == ()  # the upper stage carries none
+
+
+def test_each_spent_stage_lands_where_the_ballistic_closed_form_puts_it():
+    """Test 4: a two-stage flight at 80 deg, no drag, uniform gravity over a flat planet
+    (radius 1e13 m): from its separation state (x0, h0, vx, vz) the booster lands after
+    t = (vz + sqrt(vz^2 + 2 g h0)) / g at x0 + vx t."""
+    flat = Planet(radius=1e13, gravity="uniform")  # the ground falls x^2 / (2 R) = 2e-5 m below flat
+    vehicle, _, _ = _two_stage()
+    f = simulate(vehicle, Site(), Launch(elevation=80.0, rail_length=5.0, attitude="fixed"), flat, TIGHT)
+    sep = f.find("separation")[0]
+    (s,) = f.spent
+    vz = sep.speed * math.sin(sep.flight_path_angle)
+    vx = sep.speed * math.cos(sep.flight_path_angle)
+    t_fall = (vz + math.sqrt(vz * vz + 2 * G0 * sep.altitude)) / G0
+    x_land = sep.downrange + vx * t_fall
+    assert s.impact.time == pytest.approx(sep.time + t_fall, rel=1e-9)
+    # gravity towards the centre of a 1e13 m planet leans by x / R over the range: its horizontal
+    # pull moves the landing by about g x t^2 / (2 R) (1.4 mm here); allow twice that
+    tilt = G0 * x_land * (sep.time + t_fall) ** 2 / (2 * flat.radius)
+    assert s.impact.downrange == pytest.approx(x_land, abs=2 * tilt)
+    assert s.impact.speed == pytest.approx(math.hypot(vx, vz - G0 * t_fall), rel=1e-9)
+    land = f.summary()["spent_stages"][0]["landing"]
+    assert land["distance"] == pytest.approx(x_land, abs=2 * tilt) and land["bearing"] == pytest.approx(Launch().azimuth, abs=1e-9)  # downrange
+
+
+def test_fly_to_ground_false_and_descent_cd(uniform: Planet):
+    """fly_to_ground = false leaves the booster out; a descent_cd replaces its drag table: with
+    C_D = 0 its fall is the drag-free one even in air (the closed form of the first test)."""
+    _vehicle, lower, upper = _two_stage()
+    off = Vehicle(name="two", stages=(Stage(**{**lower.__dict__, "fly_to_ground": False}), upper))
+    assert simulate(off, Site(), Launch(elevation=90.0), uniform, TIGHT).spent == ()
+    draggy = stage(thrust=20000.0, structure=40.0, propellant=60.0, cd=0.5)
+    free = Vehicle(name="two", stages=(Stage(**{**draggy.__dict__, "descent_cd": 0.0}), upper))
+    f = simulate(free, Site(), Launch(elevation=90.0), uniform, TIGHT)
+    (s,) = f.spent
+    sep = f.find("separation")[0]
+    vb, hb = sep.speed, sep.altitude
+    assert s.apogee.altitude == pytest.approx(hb + vb * vb / (2 * G0), rel=1e-9)

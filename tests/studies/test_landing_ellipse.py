@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from rocketperf.studies.landing import landing_ellipse
+from rocketperf.studies.landing import landing_ellipse, landing_radii
 from rocketperf.studies.montecarlo import Base, parse_dispersions, run_montecarlo
 
 N = 400_000
@@ -53,6 +53,17 @@ def test_ellipse_of_a_bivariate_normal_sample(p: float):
     assert np.allclose((uo / e.semi_major) ** 2 + (vo / e.semi_minor) ** 2, 1.0, atol=1e-12)
 
 
+def test_radii_of_an_isotropic_normal_sample_are_rayleigh_quantiles():
+    """R_p about the mean of an isotropic 2-D normal (sigma) is the Rayleigh quantile
+    sigma sqrt(-2 ln(1 - p)): 1.1774, 2.1460, 2.4477 sigma for 50, 90, 95 %."""
+    sigma = 150.0
+    east, north = _sample(sigma, sigma, 0.0, (30.0, 40.0))
+    r = landing_radii(east, north)
+    assert r is not None
+    for p in (50, 90, 95):
+        assert r[f"R{p}"] == pytest.approx(sigma * math.sqrt(-2 * math.log(1 - p / 100)), rel=5e-3)
+
+
 def test_too_few_points_have_no_ellipse():
     assert landing_ellipse(np.array([1.0, 2.0]), np.array([0.0, 1.0]), 0.5) is None
 
@@ -68,8 +79,12 @@ def test_a_study_reports_the_landing_ellipses_of_the_main_body_and_each_spent_st
     mc = run_montecarlo(base, disp, 8, seed=1, jobs=1)
     out = mc.as_dict()["landing_ellipses"]
     assert set(out) == {"main", "stage 1"}
-    assert [e["probability"] for e in out["stage 1"]] == [0.5, 0.9, 0.99]
+    assert [e["probability"] for e in out["stage 1"]] == [0.5, 0.9, 0.95, 0.99]
     # the ellipses are the ones of the landing points the study kept
     e = landing_ellipse(mc.column("stage1_landing_east"), mc.column("stage1_landing_north"), 0.9)
     assert e is not None and out["stage 1"][1]["semi_major"] == e.semi_major > 0
     assert np.all(np.isfinite(mc.column("landing_latitude")))
+    radii = mc.as_dict()["landing_radii"]["stage 1"]
+    assert radii is not None and radii["R50"] <= radii["R90"] <= radii["R95"]
+    nominal = mc.as_dict()["nominal_landing"]["main"]
+    assert nominal is not None and set(nominal) == {"east", "north"}

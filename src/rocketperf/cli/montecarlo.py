@@ -13,6 +13,7 @@ from rocketperf.cli._common import (
     declare_outputs,
     emit,
     emit_json,
+    fly_run,
     json_parent,
     load_run,
     plot_parent,
@@ -109,7 +110,11 @@ def _failures(mc: MonteCarlo) -> str:
 def _ellipses(mc: MonteCarlo) -> list[str]:
     """One line a landing dispersion ellipse."""
     lines = []
+    radii = mc.landing_radii()
     for body, found in mc.landing_ellipses().items():
+        if (r := radii[body]) is not None:
+            lines.append(f"landing {body}: R50 {r['R50']:.1f} m, R90 {r['R90']:.1f} m, R95 {r['R95']:.1f} m "
+                         f"about the mean")
         for e in found:
             lines.append(f"landing {body}: {100 * e.probability:g} % ellipse centred {e.east:.1f} m east, "
                          f"{e.north:.1f} m north, semi-axes {e.semi_major:.1f} m x {e.semi_minor:.1f} m, "
@@ -130,8 +135,10 @@ def study(args: argparse.Namespace, cfg: RunConfig) -> int:
         outputs.put(args.csv, "--csv", montecarlo_csv(mc, mc.names))
     if args.kml is not None:
         from rocketperf.kml import montecarlo_kml
+        nominal = fly_run(cfg)  # its trajectories, recorded
         outputs.put(args.kml, "--kml", montecarlo_kml(mc, cfg.vehicle.name, cfg.site.latitude, cfg.site.longitude,
-                                                      cfg.planet.radius + cfg.site.altitude))
+                                                      cfg.planet.radius + cfg.site.altitude, nominal,
+                                                      cfg.site.altitude))
     if args.plot is not None:
         from rocketperf.plots import plot_montecarlo
         with outputs.staging_folder(args.plot, "--plot") as folder:

@@ -41,7 +41,7 @@ PRESETS_DIR = Path(__file__).resolve().parent.parent / "presets"
 
 #: Stage keys passed to :class:`Stage` as they are (the others build its parts).
 _STAGE_FIELDS = ("name", "isp", "structure_mass", "propellant_mass", "payload_mass",
-                 "ignition_delay", "thrust_scale", "burn_time_scale", "cd_scale")
+                 "ignition_delay", "thrust_scale", "burn_time_scale", "cd_scale", "descent_cd", "fly_to_ground")
 _REQUIRED_STAGE = ("isp", "structure_mass", "propellant_mass")
 
 T = TypeVar("T")
@@ -293,25 +293,30 @@ def _recovery(values: Mapping[str, Any], src: _Source, section: str) -> tuple[Re
     for j, table in enumerate(tables, start=1):
         where = f"{section}, recovery {j}"
         dev = _values(table, "recovery", src, where)
-        if "cd" not in dev:
-            raise InputError(f"{src.at(where, 'cd')}: missing; a recovery device needs cd and one of "
-                             f"diameter or area")
-        if ("diameter" in dev) == ("area" in dev):
+        if "cd_s" in dev:
+            extra = [k for k in ("cd", "diameter", "area") if k in dev]
+            if extra:
+                raise InputError(f"{src.at(where, extra[0])}: not with cd_s (the drag area); give cd_s, or cd "
+                                 f"with one of diameter or area")
+        elif "cd" not in dev:
+            raise InputError(f"{src.at(where, 'cd')}: missing; a recovery device needs its drag area cd_s, or "
+                             f"cd and one of diameter or area")
+        elif ("diameter" in dev) == ("area" in dev):
             raise InputError(f"{src.at(where)}: give exactly one of diameter or area (the canopy's "
                              f"reference area)")
-        area = dev.pop("area") if "area" in dev else _model(Stage.area_from_diameter, src.at(where), ("diameter",),
-                                                            diameter=dev.pop("diameter"))
+        elif "diameter" in dev:
+            dev["area"] = _model(Stage.area_from_diameter, src.at(where), ("diameter",), diameter=dev.pop("diameter"))
         trigger = dev.get("trigger", "apogee")
         if trigger not in TRIGGERS:
             raise InputError(f"{src.at(where, 'trigger')}: got {trigger!r}; choose one of {', '.join(TRIGGERS)}"
                              f"{suggestion(trigger, TRIGGERS)}")
-        for key, needs in (("altitude", "altitude"), ("time", "time")):
+        for key, needs in (("altitude", "altitude"), ("time", "time"), ("delay", "burnout")):
             if key in dev and trigger != needs:
                 raise InputError(f"{src.at(where, key)}: only used with trigger = {needs!r} (the trigger is "
                                  f"{trigger!r})")
         if trigger in ("altitude", "time") and trigger not in dev:
             raise InputError(f"{src.at(where, trigger)}: missing; trigger = {trigger!r} needs {trigger}")
-        out.append(_model(RecoveryDevice, src.at(where), SECTIONS["recovery"], area=area, **dev))
+        out.append(_model(RecoveryDevice, src.at(where), SECTIONS["recovery"], **dev))
     return tuple(out)
 
 

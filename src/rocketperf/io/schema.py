@@ -15,7 +15,7 @@ from rocketperf.errors import InputError
 from rocketperf.io.units import parse_number, parse_quantity
 from rocketperf.models._checks import finite, shown
 
-__all__ = ["INTEGER", "NUMBER", "PATH", "RAW", "SECTIONS", "STAGE_ONE_OF", "TABLES", "TEXT", "TOP_KEYS",
+__all__ = ["BOOLEAN", "INTEGER", "NUMBER", "PATH", "RAW", "SECTIONS", "STAGE_ONE_OF", "TABLES", "TEXT", "TOP_KEYS",
            "check_keys", "convert", "suggestion"]
 
 #: A string (a name, a model or method name).
@@ -26,6 +26,8 @@ PATH = "path"
 NUMBER = "number"
 #: A whole number.
 INTEGER = "integer"
+#: true or false.
+BOOLEAN = "boolean"
 #: A value read by its own reader (a table of rows, or a file name): passed through as given.
 RAW = "raw"
 
@@ -49,11 +51,12 @@ SECTIONS: dict[str, dict[str, str]] = {
               "structure_mass": "mass", "propellant_mass": "mass", "payload_mass": "mass",
               "ignition_delay": "time", "motor": PATH, "motor_name": TEXT, "thrust": "force",
               "thrust_to_weight": NUMBER, "drag": PATH, "cd": NUMBER, "thrust_scale": NUMBER,
-              "burn_time_scale": NUMBER, "cd_scale": NUMBER, "attitude_program": RAW, "recovery": RAW},
+              "burn_time_scale": NUMBER, "cd_scale": NUMBER, "attitude_program": RAW, "recovery": RAW,
+              "descent_cd": NUMBER, "fly_to_ground": BOOLEAN},
     # [[stage.recovery]]: the devices of the stage above it in the file (models/recovery.py)
-    "recovery": {"name": TEXT, "cd": NUMBER, "diameter": "length", "area": "area", "trigger": TEXT,
-                 "altitude": "length", "time": "time", "lag": "time", "inflation_time": "time",
-                 "opening_factor": NUMBER},
+    "recovery": {"name": TEXT, "cd_s": "area", "cd": NUMBER, "diameter": "length", "area": "area",
+                 "trigger": TEXT, "altitude": "length", "time": "time", "delay": "time", "lag": "time",
+                 "inflation_time": "time", "opening_factor": NUMBER},
 }
 
 #: Tables a file may hold: the sections above (``stage`` as ``[[stage]]``; ``recovery`` only
@@ -89,9 +92,15 @@ def _raw(value: object, where: str) -> object:
     return value
 
 
+def _boolean(value: object, where: str) -> bool:
+    if not isinstance(value, bool):
+        raise InputError(f"{where}: expected true or false, got {shown(value)}")
+    return value
+
+
 #: Converters of the non-quantity kinds; every other kind goes to parse_quantity.
 CONVERTERS: dict[str, Callable[[object, str], object]] = {
-    TEXT: _text, PATH: _text, NUMBER: _number, INTEGER: _integer, RAW: _raw}
+    TEXT: _text, PATH: _text, NUMBER: _number, INTEGER: _integer, RAW: _raw, BOOLEAN: _boolean}
 
 
 def convert(value: object, kind: str, where: str) -> object:

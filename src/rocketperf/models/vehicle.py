@@ -47,6 +47,9 @@ class Stage:
         instead of the vehicle's attitude mode while this stage flies (models/attitude.py)
     recovery : tuple of RecoveryDevice  what brings this stage down (the last stage's: the main
         body; a lower stage's: the spent stage after separation; models/recovery.py)
+    descent_cd : float or None  the spent stage's constant CD on ``area`` after separation
+        (None: its drag table or ``cd``, power off)
+    fly_to_ground : bool  a lower stage is flown from its separation to the ground (False: not)
     """
 
     name: str = ""
@@ -63,6 +66,8 @@ class Stage:
     cd_scale: float = 1.0
     attitude_program: AttitudeProgram | None = None
     recovery: tuple[RecoveryDevice, ...] = ()
+    descent_cd: float | None = None
+    fly_to_ground: bool = True
 
     def __post_init__(self) -> None:
         w = f"stage {self.name}" if self.name else "stage"
@@ -78,6 +83,11 @@ class Stage:
         object.__setattr__(self, "recovery", tuple(self.recovery))
         if not all(isinstance(d, RecoveryDevice) for d in self.recovery):
             raise InputError(f"{w}: recovery must be RecoveryDevice objects, got {self.recovery!r}")
+        if self.descent_cd is not None:
+            cd = plausible(f"{w}: descent_cd", non_negative(f"{w}: descent_cd", self.descent_cd), "drag coefficient")
+            object.__setattr__(self, "descent_cd", cd)
+        if not isinstance(self.fly_to_ground, bool):
+            raise InputError(f"{w}: fly_to_ground must be true or false, got {self.fly_to_ground!r}")
 
     @staticmethod
     def area_from_diameter(diameter: float) -> float:
@@ -100,6 +110,10 @@ class Vehicle:
         for s in self.stages:
             if not isinstance(s, Stage):
                 raise InputError(f"vehicle {self.name}: stages must be Stage objects, got {s!r}")
+        for j, dev in enumerate(self.stages[-1].recovery, start=1):
+            if dev.trigger == "separation":
+                raise InputError(f"stage {len(self.stages)}, recovery {j}, key trigger: 'separation' on the last "
+                                 f"stage, which never separates; use 'burnout' (with a delay) or 'apogee'")
 
     def ignition_masses(self) -> list[float]:
         """[kg] total mass when each stage ignites: its own plus everything above it

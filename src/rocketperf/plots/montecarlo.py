@@ -53,7 +53,7 @@ def plot_landings(mc: MonteCarlo, folder: Path) -> Path | None:
     """``landing.png``: every good flight's landing point (east, north of the pad) of the main
     body and of each spent stage, with their dispersion ellipses; None when none landed."""
     ok = np.array([not why for why in mc.failures], dtype=bool)
-    ellipses = mc.landing_ellipses()
+    ellipses, nominal = mc.landing_ellipses(), mc.nominal_landings()
     fig, ax = new_figure(f"landing points of {mc.n} flights", (7.0, 7.0))
     drawn = False
     for i, (body, (e_col, n_col)) in enumerate(mc.landing_columns().items()):
@@ -67,6 +67,8 @@ def plot_landings(mc: MonteCarlo, folder: Path) -> Path | None:
         for el in found:
             ring = el.outline()
             ax.plot(ring[:, 0], ring[:, 1], "-", linewidth=1.0, color=color, alpha=0.8)
+        if (nom := nominal[body]) is not None:
+            ax.plot([nom[0]], [nom[1]], "x", markersize=9, color=color, label=f"{body} nominal")
         drawn = True
     if not drawn:
         return None
@@ -74,5 +76,5 @@ def plot_landings(mc: MonteCarlo, folder: Path) -> Path | None:
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("east of the pad [m]")
     ax.set_ylabel("north of the pad [m]")
-    ax.legend(loc="best", fontsize="small", title="ellipses: 50, 90, 99 %")
+    ax.legend(loc="best", fontsize="small", title="ellipses: 50, 90, 95, 99 %")
     return save(fig, folder / "landing.png")

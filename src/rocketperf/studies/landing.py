@@ -16,10 +16,12 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["ELLIPSE_PROBABILITIES", "Ellipse", "landing_ellipse"]
+__all__ = ["ELLIPSE_PROBABILITIES", "RADIUS_SHARES", "Ellipse", "landing_ellipse", "landing_radii"]
 
 #: The shares of the landing points the study's ellipses hold.
-ELLIPSE_PROBABILITIES = (0.5, 0.9, 0.99)
+ELLIPSE_PROBABILITIES = (0.5, 0.9, 0.95, 0.99)
+#: The shares of the empirical radii about the mean landing point (R50, R90, R95).
+RADIUS_SHARES = (50, 90, 95)
 
 
 @dataclass(frozen=True)
@@ -71,3 +73,15 @@ def landing_ellipse(east: np.ndarray, north: np.ndarray, probability: float) -> 
     return Ellipse(probability=probability, east=float(x.mean()), north=float(y.mean()),
                    semi_major=k * math.sqrt(max(lam[1], 0.0)), semi_minor=k * math.sqrt(max(lam[0], 0.0)),
                    azimuth=azimuth, count=len(x))
+
+
+def landing_radii(east: np.ndarray, north: np.ndarray) -> dict[str, float] | None:
+    """``{"R50", "R90", "R95"}`` [m]: the radii of the circles about the mean landing point that
+    hold 50, 90 and 95 % of the points (empirical: the percentiles of their distances from the
+    mean, numpy's linear interpolation); None without points."""
+    ok = np.isfinite(east) & np.isfinite(north)
+    x, y = np.asarray(east)[ok], np.asarray(north)[ok]
+    if not len(x):
+        return None
+    d = np.hypot(x - x.mean(), y - y.mean())
+    return {f"R{p}": float(v) for p, v in zip(RADIUS_SHARES, np.percentile(d, RADIUS_SHARES), strict=True)}

@@ -31,12 +31,12 @@ from rocketperf.models.wind import Wind, speed_direction
 from rocketperf.settings import Settings
 from rocketperf.simulation import FlightError, PreflightError, flight_of, preflight
 from rocketperf.studies import SEED_LIMIT
-from rocketperf.studies.landing import ELLIPSE_PROBABILITIES, Ellipse, landing_ellipse
+from rocketperf.studies.landing import ELLIPSE_PROBABILITIES, Ellipse, landing_ellipse, landing_radii
 
 STAGE_KEYS = ("structure_mass", "propellant_mass", "payload_mass", "isp", "ignition_delay",
               "thrust_scale", "burn_time_scale", "cd_scale")
 OTHER_KEYS = ("launch.elevation", "launch.rail_length", "launch.turn_altitude", "launch.azimuth",
-              "site.temperature", "site.density", "site.pressure", "wind.speed", "wind.direction")
+              "site.temperature", "site.density", "site.pressure", "wind.speed", "wind.direction", "wind.scale")
 #: Results kept for each flight, in order (impact point: over the ground from the pad, [m]; the
 #: landing's latitude and longitude [deg] and descent rate [m/s]).  A vehicle of several stages
 #: adds the landing point of each spent stage (:func:`result_names`).
@@ -151,6 +151,8 @@ class Base:
             return float(getattr(st, key))
         if name == "site.pressure":
             return self.site.density * R_AIR * self.site.temperature
+        if name == "wind.scale":
+            return 1.0
         if part == "wind":
             return _wind_nominal(self.site.wind)[0 if key == "speed" else 1]
         return float(getattr(self.launch if part == "launch" else self.site, key))
@@ -169,6 +171,13 @@ class Base:
                 site[key] = x
         if "wind.speed" in values or "wind.direction" in values:
             site["wind"] = _wind_with(self.site.wind, values.get("wind.speed"), values.get("wind.direction"))
+        if "wind.scale" in values:  # the whole profile (or constant wind) times the factor
+            scale = values["wind.scale"]
+            if scale < 0:
+                raise InputError(f"wind.scale: must be >= 0, got {scale:g}")
+            wind = site.get("wind", self.site.wind)
+            if wind is not None:
+                site["wind"] = wind.scaled(scale)
         if "site.pressure" in values:  # ideal gas at the (dispersed) site temperature
             site["density"] = values["site.pressure"] / (R_AIR * site.get("temperature", self.site.temperature))
         stages = list(self.vehicle.stages)
@@ -317,6 +326,7 @@ class MonteCarlo:
     failures: tuple[str, ...]  # the message of each failed flight; "" for a good flight
     failure_kinds: tuple[str, ...] = ()  # the kind of each failed flight (Failure.kind); ""
     names: tuple[str, ...] = RESULTS  # the columns of results (result_names)
+    nominal: np.ndarray | None = None  # the results of the nominal (undispersed) flight
 
     def column(self, name: str) -> np.ndarray:
         return self.results[:, self.names.index(name)]
@@ -337,6 +347,23 @@ class MonteCarlo:
         for body, (ce, cn) in self.landing_columns().items():
             found = [landing_ellipse(self.column(ce)[ok], self.column(cn)[ok], p) for p in ELLIPSE_PROBABILITIES]
             out[body] = [e for e in found if e is not None]
+        return out
+
+    def landing_radii(self) -> dict[str, dict[str, float] | None]:
+        """R50, R90, R95 [m] about each body's mean landing point (:func:`landing_radii`)."""
+        ok = np.array([not w for w in self.failures], dtype=bool)
+        return {body: landing_radii(self.column(ce)[ok], self.column(cn)[ok])
+                for body, (ce, cn) in self.landing_columns().items()}
+
+    def nominal_landings(self) -> dict[str, tuple[float, float] | None]:
+        """Each body's landing point (east, north [m]) of the nominal flight (undispersed)."""
+        out: dict[str, tuple[float, float] | None] = {}
+        for body, (ce, cn) in self.landing_columns().items():
+            if self.nominal is None:
+                out[body] = None
+                continue
+            e, n = self.nominal[self.names.index(ce)], self.nominal[self.names.index(cn)]
+            out[body] = (float(e), float(n)) if np.isfinite(e) and np.isfinite(n) else None
         return out
 
     def _kinds(self) -> tuple[str, ...]:
@@ -379,7 +406,10 @@ class MonteCarlo:
                 "dispersed": list(self.inputs), "statistics": self.statistics(),
                 "failed": sum(self.failed().values()), "failures": self.failed(),
                 "failure_examples": self.failure_examples(),
-                "landing_ellipses": {k: [e.as_dict() for e in v] for k, v in self.landing_ellipses().items()}}
+                "landing_ellipses": {k: [e.as_dict() for e in v] for k, v in self.landing_ellipses().items()},
+                "landing_radii": self.landing_radii(),
+                "nominal_landing": {k: None if v is None else {"east": v[0], "north": v[1]}
+                                    for k, v in self.nominal_landings().items()}}
 
 
 def run_montecarlo(base: Base, dispersions: list[Dispersion], n: int, seed: int | None = None,
@@ -405,9 +435,10 @@ def run_montecarlo(base: Base, dispersions: list[Dispersion], n: int, seed: int 
         done += len(rows)
         if progress:
             progress(done, n)
+    nominal, _ = fly_one(base)
     return MonteCarlo(n=n, seed=seed, jobs=jobs, wall_time=time.perf_counter() - t0, inputs=samples,
                       results=results, failures=tuple(f.message if f else "" for f in failures),
-                      failure_kinds=tuple(f.kind if f else "" for f in failures), names=names)
+                      failure_kinds=tuple(f.kind if f else "" for f in failures), names=names, nominal=nominal)
 
 
 def _check_seed(seed: object) -> None:
