@@ -88,3 +88,15 @@ def test_a_study_reports_the_landing_ellipses_of_the_main_body_and_each_spent_st
     assert radii is not None and radii["R50"] <= radii["R90"] <= radii["R95"]
     nominal = mc.as_dict()["nominal_landing"]["main"]
     assert nominal is not None and set(nominal) == {"east", "north"}
+
+
+def test_wind_scale_multiplies_the_whole_wind():
+    from rocketperf.io.config import load_vehicle
+
+    cfg = load_vehicle("rrc-2018-recovery")
+    base = Base(cfg.vehicle, cfg.site, cfg.launch, cfg.planet, cfg.settings)
+    assert base.nominal("wind.scale") == 1.0
+    wind = base.with_values({"wind.scale": 2.5}).site.wind
+    assert cfg.site.wind is not None and wind is not None
+    assert np.allclose(wind.east, 2.5 * cfg.site.wind.east) and np.allclose(wind.north, 2.5 * cfg.site.wind.north)
+    assert parse_dispersions({"wind.scale": {"low": 0.5, "high": 1.5}}, 1, "t")[0].name == "wind.scale"
