@@ -15,6 +15,7 @@ if TYPE_CHECKING:
     from rocketperf.errors import InputError
     from rocketperf.models.aero import ConstantCD, DragProfile
     from rocketperf.models.propulsion import ConstantThrust, ThrustCurve, ThrustToWeight
+    from rocketperf.models.recovery import RecoveryDevice
     from rocketperf.models.site import InFlight, Launch, Planet, Site
     from rocketperf.models.vehicle import Stage, Vehicle
     from rocketperf.result import Event, Flight, Orbit
@@ -28,7 +29,7 @@ _PUBLIC = {
     "InputError": "rocketperf.errors",
     "ConstantCD": "rocketperf.models.aero", "DragProfile": "rocketperf.models.aero",
     "ConstantThrust": "rocketperf.models.propulsion", "ThrustCurve": "rocketperf.models.propulsion",
-    "ThrustToWeight": "rocketperf.models.propulsion",
+    "ThrustToWeight": "rocketperf.models.propulsion", "RecoveryDevice": "rocketperf.models.recovery",
     "InFlight": "rocketperf.models.site", "Launch": "rocketperf.models.site", "Planet": "rocketperf.models.site",
     "Site": "rocketperf.models.site",
     "Stage": "rocketperf.models.vehicle", "Vehicle": "rocketperf.models.vehicle",
@@ -66,6 +67,7 @@ __all__ = [
     "Launch",
     "Orbit",
     "Planet",
+    "RecoveryDevice",
     "Settings",
     "Site",
     "Stage",

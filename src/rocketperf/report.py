@@ -13,7 +13,7 @@ import numpy as np
 
 from rocketperf.io.config import RunConfig
 from rocketperf.io.units import UNITS
-from rocketperf.result import Flight
+from rocketperf.result import Flight, landing
 
 if TYPE_CHECKING:  # the studies (scipy) are imported by the commands that run them
     from rocketperf.studies.compare import Comparison
@@ -103,7 +103,16 @@ def _maxima(flight: Flight, show: _Shown) -> list[str]:
             value = format(m["value"], fmt)
         else:
             value = f"{show(m['value'], kind, fmt)} {show.label(kind)}"
-        lines.append(f"{title:<22}{value} at {m['time']:.2f} s")
+        g = f" ({m['g']:.1f} g)" if key == "max_acceleration" else ""
+        lines.append(f"{title:<22}{value} at {m['time']:.2f} s{g}")
+    o = s["overview"]
+    if o["rail_exit_speed"] is not None:
+        lines.append(f"{'rail exit speed':<22}{show(o['rail_exit_speed'], 'speed')} {show.label('speed')}")
+    if o["optimum_ejection_delay"] is not None:
+        lines.append(f"{'optimum delay':<22}{o['optimum_ejection_delay']:.2f} s from burnout to apogee")
+    if o["flight_time"] is not None:
+        lines.append(f"{'ground hit':<22}{show(o['ground_hit_speed'], 'speed')} {show.label('speed')} "
+                     f"after {o['flight_time']:.2f} s of flight")
     if flight.orbit is not None and flight.orbit.in_orbit:
         o, unit = flight.orbit, show.label("length")
         lines.append(f"{'orbit':<22}perigee {show(o.perigee_altitude, 'length')} {unit}, "
@@ -112,11 +121,49 @@ def _maxima(flight: Flight, show: _Shown) -> list[str]:
     return lines
 
 
+def _where(land: dict[str, float], show: _Shown) -> str:
+    unit = show.label("length")
+    return (f"{show(land['distance'], 'length')} {unit} from the pad at bearing {land['bearing']:.1f} deg "
+            f"({show(land['east'], 'length')} {unit} east, {show(land['north'], 'length')} {unit} north; "
+            f"lat {land['latitude']:.6f}, lon {land['longitude']:.6f} deg)")
+
+
+def _descent(flight: Flight, title: str, show: _Shown) -> list[str]:
+    """Its recovery devices and its landing (nothing when it has neither)."""
+    lines = []
+    for d in flight.recovery:
+        name = f"{title} {d.name or d.trigger}"
+        if not d.deployed:
+            lines.append(f"{name:<22}not deployed")
+            continue
+        lines.append(f"{name:<22}{d.trigger} at {d.trigger_time:.2f} s, deployed at {d.deploy_time:.2f} s "
+                     f"({show(d.altitude, 'length')} {show.label('length')}, {show(d.speed, 'speed')} "
+                     f"{show.label('speed')}, q {show(d.dynamic_pressure, 'pressure', '.3f')} "
+                     f"{show.label('pressure')}), open at {d.open_time:.2f} s, opening load ~{d.opening_load:.4g} N, "
+                     f"descent {show(d.descent_rate, 'speed')} {show.label('speed')} under it")
+    land = landing(flight.impact)
+    if land is not None and (flight.recovery or flight.spent_stage is not None or flight.spent):
+        lines.append(f"{title + ' landing':<22}{land['time']:.2f} s, {_where(land, show)}, ground hit "
+                     f"{show(land['ground_hit_speed'], 'speed')} {show.label('speed')} (descent "
+                     f"{show(land['descent_rate'], 'speed')})")
+    return lines
+
+
 def human_report(flight: Flight, cfg: RunConfig, units: str) -> str:
-    """The readable summary of ``fly``: header, event table, apogee and maxima."""
+    """The readable summary of ``fly``: header, event table, apogee and maxima, and the
+    recovery and landing of the main body and of each spent stage."""
     show = _Shown(units)
     head = f"{flight.name}  ({cfg.label}, method {flight.method})"
-    return "\n".join([head, "", *_event_table(flight, show), "", *_maxima(flight, show)])
+    descent = _descent(flight, "body", show)
+    for s in flight.spent:
+        title = f"stage {s.spent_stage}"
+        more = _descent(s, title, show)
+        if s.impact is None:
+            more.append(f"{title + ' landing':<22}" + ("in orbit" if s.orbit is not None and s.orbit.in_orbit
+                                                       else "still in the air at the end of the run"))
+        descent += more
+    return "\n".join([head, "", *_event_table(flight, show), "", *_maxima(flight, show),
+                      *(["", *descent] if descent else [])])
 
 
 def flight_csv(flight: Flight, columns: str = "standard") -> str:
@@ -273,11 +320,12 @@ def montecarlo_csv(mc: MonteCarlo, results: tuple[str, ...]) -> str:
     """One row a flight: its number, the sampled inputs, the results and the failure (if any):
     its kind (``failure_kind``, as :meth:`MonteCarlo.failed` groups them) and its message."""
     names = list(mc.inputs)
+    columns = [mc.names.index(r) for r in results]
     kinds = mc.failure_kinds or ("",) * mc.n
     lines = [",".join(["flight", *names, *results, "failure_kind", "failure"])]
     for i in range(mc.n):
         cells = [str(i)] + [repr(float(mc.inputs[k][i])) for k in names]
-        cells += ["" if not np.isfinite(x) else repr(float(x)) for x in mc.results[i]]
+        cells += ["" if not np.isfinite(x) else repr(float(x)) for x in mc.results[i, columns]]
         cells.append(kinds[i])
         cells.append('"' + mc.failures[i].replace('"', "'") + '"' if mc.failures[i] else "")
         lines.append(",".join(cells))

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from rocketperf._json import json_ready
+from rocketperf.constants import G0_STANDARD
 from rocketperf.dynamics import AUX_NAMES
 from rocketperf.flight import EVENT_NAMES
 from rocketperf.models import frame as fr
@@ -122,6 +123,57 @@ def _state(e: Event) -> dict[str, float]:
 
 
 @dataclass(frozen=True)
+class Deployment:
+    """What happened to one recovery device (times [s] after liftoff; inf / nan: it did not).
+
+    ``speed`` is over the ground, ``air_speed`` relative to the air, at deployment; ``descent_rate``
+    the downward speed when the next device deploys or the body lands (the descent under it).
+
+    ``opening_load`` [N] is Knacke's estimate ``C_x q C_D S`` at deployment
+    (:func:`rocketperf.models.recovery.opening_load`).
+    """
+
+    name: str
+    stage: int
+    trigger: str
+    trigger_time: float
+    deploy_time: float
+    open_time: float
+    altitude: float
+    speed: float
+    air_speed: float
+    dynamic_pressure: float
+    drag_area: float
+    opening_load: float
+    descent_rate: float = math.nan  # [m/s] downward, at the end of its phase: the next deployment or landing
+
+    @property
+    def deployed(self) -> bool:
+        return math.isfinite(self.deploy_time)
+
+    def as_dict(self) -> dict[str, Any]:
+        """JSON form (None for what did not happen)."""
+        d: dict[str, Any] = {k: getattr(self, k) for k in self.__dataclass_fields__}
+        return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in d.items()}
+
+
+def landing(imp: Event | None) -> dict[str, Any] | None:
+    """JSON form of where and how a body comes down: the point (downrange, crossrange, east,
+    north, the distance from the pad [m] and its bearing clockwise from north; latitude,
+    longitude [deg]), the time (the flight time), the ground-hit speed, the descent rate (its
+    downward part) and the horizontal speed over the ground [m/s]."""
+    if imp is None:
+        return None
+    t = imp.track_dict()
+    down = -imp.speed * math.sin(imp.flight_path_angle)
+    return {"time": imp.time, "downrange": imp.downrange, "crossrange": t["crossrange"], "east": t["east"],
+            "north": t["north"], "distance": math.hypot(t["east"], t["north"]),
+            "bearing": math.degrees(math.atan2(t["east"], t["north"])) % 360.0,
+            "latitude": t["latitude"], "longitude": t["longitude"], "ground_hit_speed": imp.speed,
+            "descent_rate": down, "horizontal_speed": imp.speed * math.cos(imp.flight_path_angle)}
+
+
+@dataclass(frozen=True)
 class Maximum:
     time: float
     value: float
@@ -214,6 +266,10 @@ class Flight:
     frame: Frame | None = None
     output_step: float = math.nan
     status: str = "ok"
+    recovery: tuple[Deployment, ...] = ()
+    spent: tuple[Flight, ...] = ()  # the spent stages, each flown from its separation to the ground
+    spent_stage: int | None = None  # this flight's stage (1 = bottom) when it is a spent stage
+    separation_time: float = math.nan  # [s] after liftoff, of a spent stage
     _derived: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
 
     @classmethod
@@ -277,6 +333,19 @@ class Flight:
         found = self.find("impact")
         return found[0] if found else None
 
+    def overview(self) -> dict[str, float | None]:
+        """What a hobby flyer looks for (OpenRocket's simulation table): the speed off the rail
+        [m/s], the optimum ejection delay (from the last burnout before the apogee to the apogee
+        [s]), the largest acceleration in g (standard g0), the ground-hit speed [m/s] and the
+        flight time [s] (to the landing)."""
+        rail, ap, imp = self.find("rail_exit"), self.apogee, self.impact
+        burnouts = [e.time for e in self.find("burnout") if ap is not None and e.time <= ap.time]
+        return {"rail_exit_speed": rail[0].speed if rail else None,
+                "optimum_ejection_delay": ap.time - max(burnouts) if ap is not None and burnouts else None,
+                "max_acceleration_g": abs(self.max_acceleration.value) / G0_STANDARD,
+                "ground_hit_speed": None if imp is None else imp.speed,
+                "flight_time": None if imp is None else imp.time}
+
     def summary(self) -> dict[str, Any]:
         """The JSON summary (stable keys; see docs/cli.md)."""
         ap = self.apogee
@@ -293,7 +362,8 @@ class Flight:
             "max_speed": mx(self.max_speed),
             "max_mach": mx(self.max_mach),
             "max_dynamic_pressure": mx(self.max_dynamic_pressure),
-            "max_acceleration": mx(self.max_acceleration),
+            "max_acceleration": {**mx(self.max_acceleration), "g": self.max_acceleration.value / G0_STANDARD},
+            "overview": self.overview(),
             "stages": [{"stage": e.stage, **_state(e)} for e in self.find("burnout")],
             "impact": None if imp is None else _state(imp),
             "events": [e.as_dict() for e in self.events],
@@ -304,6 +374,14 @@ class Flight:
             "final_position": self.final.track_dict(),
             "impact_point": None if imp is None else {"downrange": imp.downrange, **{
                 k: v for k, v in imp.track_dict().items() if k not in ("kind", "time", "heading")}},
+            "landing": landing(imp),
+            "recovery": [d.as_dict() for d in self.recovery],
+            "spent_stages": [{"stage": s.spent_stage, "separation_time": s.separation_time,
+                              "status": s.status, "in_orbit": s.orbit is not None and s.orbit.in_orbit,
+                              "apogee": None if s.apogee is None else {"time": s.apogee.time,
+                                                                       "altitude": s.apogee.altitude},
+                              "landing": landing(s.impact),
+                              "recovery": [d.as_dict() for d in s.recovery]} for s in self.spent],
             "planet": dict(self.planet),
             "warnings": list(self.warnings),
         }

@@ -5,6 +5,7 @@ Carlo see only :class:`~rocketperf.result.Flight` and its named parts.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Any
 
@@ -12,14 +13,26 @@ import numpy as np
 
 from rocketperf.dynamics import AUX_NAMES, V_HOLD
 from rocketperf.errors import InputError
-from rocketperf.flight import IGNITION, LIFTOFF, X_DOWNRANGE, Status, fly
+from rocketperf.flight import (
+    APOGEE,
+    BURNOUT,
+    DEPLOYMENT,
+    IGNITION,
+    IMPACT,
+    LIFTOFF,
+    SEPARATION,
+    X_DOWNRANGE,
+    Status,
+    fly,
+)
 from rocketperf.models import frame as fr
 from rocketperf.models.frame import Frame
 from rocketperf.models.orbit import cutoff_elements
+from rocketperf.models.recovery import RecoveryDevice, opening_load
 from rocketperf.models.site import InFlight, Launch, Planet, Site
 from rocketperf.models.vehicle import Vehicle
-from rocketperf.pack import Packed, pack
-from rocketperf.result import Event, Flight, Maximum, Orbit, event_of
+from rocketperf.pack import Packed, pack, pack_spent
+from rocketperf.result import Deployment, Event, Flight, Maximum, Orbit, event_of
 from rocketperf.settings import Settings
 
 #: ``Flight.status`` of each :class:`Status`.
@@ -171,15 +184,114 @@ def simulate(vehicle: Vehicle, site: Site | None = None, launch: Launch | None =
 def flight_of(pk: Packed, vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, settings: Settings,
               start: InFlight | None = None) -> Flight:
     """Fly packed data and build the :class:`Flight` (the second half of :func:`simulate`)."""
+    flight = _flight(pk, vehicle, launch, planet, settings, start)
+    if settings.until != "impact" or len(vehicle.stages) == 1:
+        return flight
+    spent, notes = _spent_flights(pk, flight, vehicle, launch, planet, settings)
+    fields = {k: v for k, v in flight.__dict__.items() if k != "_derived"}
+    return Flight.make(**{**fields, "spent": tuple(spent), "warnings": flight.warnings + tuple(notes)})
+
+
+def _spent_flights(pk: Packed, flight: Flight, vehicle: Vehicle, launch: Launch, planet: Planet,
+                   settings: Settings) -> tuple[list[Flight], list[str]]:
+    """Every stage that separated, flown from its separation to the ground (or into orbit), and
+    the warnings of their flights."""
+    out: list[Flight] = []
+    notes: list[str] = []
+    rows = flight.event_rows
+    for i, r in enumerate(rows):
+        if r[0] != SEPARATION or i == 0 or rows[i - 1][0] != BURNOUT:
+            continue
+        k = int(r[1]) - 1  # the stage that separated (0 = bottom; the event names it 1-based)
+        if not vehicle.stages[k].fly_to_ground:
+            continue
+        burnout, t_sep = rows[i - 1], r[2]
+        state = (burnout[8], burnout[9], burnout[10], burnout[11], burnout[12], burnout[13])
+        sub = pack_spent(pk, vehicle.stages[k], k, burnout[3] - r[3], t_sep, state)
+        label = f"spent stage {k + 1}" + (f" ({vehicle.stages[k].name})" if vehicle.stages[k].name else "")
+        try:
+            f = _flight(sub, vehicle, launch, planet, settings, None, t_sep, k)
+        except FlightError as err:
+            notes.append(f"{label}: not flown to the ground: {err}")
+            continue
+        notes += [f"{label}: {w}" for w in f.warnings]
+        if f.impact is None and not (f.orbit is not None and f.orbit.in_orbit):
+            notes.append(f"{label}: still in the air at t = {f.final.time:.6g} s (max_time); its landing "
+                         f"point is unknown")
+        out.append(f)
+    return out, notes
+
+
+def _deployments(R: np.ndarray, devices: tuple[RecoveryDevice, ...], stage: int, t0: float) -> tuple[Deployment, ...]:
+    """The core's recovery records as :class:`Deployment` (times shifted by ``t0``)."""
+    out = []
+    for dev, (_, t_trig, t_dep, t_open, q, h, v, va, _) in zip(devices, R.view(np.float64).reshape(-1, 9).tolist(),
+                                                                strict=True):
+        done = math.isfinite(t_dep)
+        out.append(Deployment(name=dev.name, stage=stage, trigger=dev.trigger, trigger_time=t_trig + t0,
+                              deploy_time=t_dep + t0, open_time=t_open + t0, altitude=h if done else math.nan,
+                              speed=v if done else math.nan, air_speed=va, dynamic_pressure=q,
+                              drag_area=dev.drag_area, opening_load=opening_load(dev.opening_factor, q,
+                                                                                 dev.drag_area)))
+    return tuple(out)
+
+
+def _descent_rates(deployments: tuple[Deployment, ...], rows: list[list[float]],
+                   r_site: float) -> tuple[Deployment, ...]:
+    """Each deployed device with the downward speed at the end of its phase: at the next (later)
+    deployment, or at landing (the impact's event)."""
+    ends = {r[2]: r for r in rows if r[0] in (DEPLOYMENT, IMPACT)}
+    times = sorted(t for t in ends if ends[t][0] == DEPLOYMENT)
+    landing = next((r[2] for r in rows if r[0] == IMPACT), math.inf)
+    out = []
+    for d in deployments:
+        t_end = next((t for t in times if t > d.deploy_time), landing) if d.deployed else math.inf
+        r = ends.get(t_end)
+        if r is None:
+            out.append(d)
+            continue
+        rx, ry, rz = r_site + r[8], r[9], r[10]
+        down = -(r[11] * rx + r[12] * ry + r[13] * rz) / math.sqrt(rx * rx + ry * ry + rz * rz)
+        out.append(dataclasses.replace(d, descent_rate=down))
+    return tuple(out)
+
+
+def _recovery_warnings(deployments: tuple[Deployment, ...], devices: tuple[RecoveryDevice, ...],
+                       rows: list[list[float]]) -> list[str]:
+    """A warning for a device that never deployed, and for an altitude trigger above the apogee
+    (it deployed at the apogee)."""
+    out = []
+    tops = [r[6] for r in rows if r[0] == APOGEE]
+    top = max(tops) if tops else math.nan
+    landed = any(r[0] == IMPACT for r in rows)
+    for d, dev in zip(deployments, devices, strict=True):
+        name = f"stage {d.stage} recovery {dev.name or dev.trigger!r}"
+        if not d.deployed and landed:
+            out.append(f"{name}: never deployed (trigger {dev.trigger}, lag {dev.lag:g} s); it came down "
+                       f"without it: check the trigger and the lag")
+        elif dev.trigger == "altitude" and dev.altitude > top:
+            out.append(f"{name}: its trigger altitude {dev.altitude:g} m is above the apogee ({top:.1f} m "
+                       f"above the site): it deployed at the apogee; lower it or use trigger = 'apogee'")
+    return out
+
+
+def _flight(pk: Packed, vehicle: Vehicle, launch: Launch, planet: Planet, settings: Settings,
+            start: InFlight | None, t0: float = 0.0, spent: int | None = None) -> Flight:
+    """Fly packed data; a spent stage (``spent``, 0 = bottom) has its times shifted by ``t0``."""
     env = pk.values
-    T, Y, X, KS, E, FIN, ST = run_packed(pk)
+    T, Y, X, KS, E, FIN, ST, R = run_packed(pk)
     (mv_t, mv, mm_t, mm, mq_t, mq, ma_t, ma, rhs, steps, rejected, status, n_events, out_step,
      cut, *cutoff) = ST.view(np.float64).tolist()
     rhs, steps, rejected, status, n_events = int(rhs), int(steps), int(rejected), int(status), int(n_events)
     frame = pk.frame
     rows = E.view(np.float64).reshape(-1, len(E.dtype.names or ())).tolist()
-    final = event_of(FIN.view(np.float64).tolist(), frame, "final")
-    lifted = start is not None or any(r[0] == LIFTOFF for r in rows)
+    fin = FIN.view(np.float64).tolist()
+    if spent is not None:  # on the clock of the whole flight, without the release's ignition and burnout
+        rows = [[r[0], spent + 1, r[2] + t0, *r[3:]] for r in rows if r[0] not in (IGNITION, BURNOUT)]
+        fin[2] += t0
+        T = T + t0
+    final = event_of(fin, frame, "final")
+    lifted = start is not None or spent is not None or any(r[0] == LIFTOFF for r in rows)
     if status == Status.INTERRUPTED:
         raise KeyboardInterrupt
     err = _failure(vehicle, status, final.time, settings, lifted, final.speed, env.v_limit)
@@ -194,12 +306,19 @@ def flight_of(pk: Packed, vehicle: Vehicle, site: Site, launch: Launch, planet: 
                         f"the run stopped there")
     if n_events > len(E):
         warnings.append(f"{n_events} events; the first {len(E)} are listed")
-    if len(vehicle.stages) > 1:
+    if len(vehicle.stages) > 1 and spent is None:
         warnings += _descending_ignitions([event_of(r, frame) for r in rows if r[0] == IGNITION], launch, vehicle)
     orbit = _orbit(env, *cutoff) if cut else None
     series = _series(T, Y, X, KS, env, frame)
+    k = len(vehicle.stages) - 1 if spent is None else spent
+    deployments = _deployments(R, vehicle.stages[k].recovery, k + 1, t0)
+    if deployments:
+        deployments = _descent_rates(deployments, rows, env.r_site)
+        warnings += _recovery_warnings(deployments, vehicle.stages[k].recovery, rows)
+    if spent is not None:
+        series = (*series[:2], np.full(len(T), k + 1), *series[3:])
     return Flight.make(
-        name=vehicle.name, method=settings.method, time=T, states=series[0], aux=series[1],
+        name=vehicle.name if spent is None else f"{vehicle.name} stage {k + 1}", method=settings.method, time=T, states=series[0], aux=series[1],
         stage=series[2], radius=series[3], inertial_speed=series[4],
         event_rows=rows, max_speed=Maximum(mv_t, mv), max_mach=Maximum(mm_t, mm),
         max_dynamic_pressure=Maximum(mq_t, mq), max_acceleration=Maximum(ma_t, ma),
@@ -207,7 +326,8 @@ def flight_of(pk: Packed, vehicle: Vehicle, site: Site, launch: Launch, planet: 
         orbit=orbit, warnings=tuple(warnings),
         counts={"rhs_evaluations": rhs, "steps": steps, "rejected": rejected},
         position=series[5], velocity=series[6], offset=series[7], frame=frame, output_step=out_step,
-        status=STATUS_NAMES[status])
+        status=STATUS_NAMES[status], recovery=deployments, spent=(),
+        spent_stage=None if spent is None else k + 1, separation_time=t0 if spent is not None else math.nan)
 
 
 def _empty(*shape: int) -> np.ndarray:
