@@ -22,7 +22,7 @@ if TYPE_CHECKING:  # the studies (scipy) are imported by the commands that run t
     from rocketperf.studies.kick import KickResult
     from rocketperf.studies.montecarlo import MonteCarlo
 
-__all__ = ["CSV_COLUMNS", "CSV_SETS", "CSV_TRACK", "DISPLAY", "compare_table", "converge_table", "flight_csv", "handcalc_table",
+__all__ = ["CSV_COLUMNS", "CSV_RECOVERY", "CSV_SETS", "CSV_TRACK", "DISPLAY", "compare_table", "converge_table", "flight_csv", "handcalc_table",
            "human_report", "kick_report", "montecarlo_csv", "montecarlo_table"]
 
 #: CSV columns of ``fly --csv``: the fixed ones of issue 3, then the orbit ones of issue 5.
@@ -32,8 +32,10 @@ CSV_COLUMNS = ("time_s", "mass_kg", "speed_m_s", "altitude_m", "flight_path_angl
 #: The columns ``--columns all`` adds: where the vehicle is and the air it flies in (issue 10).
 CSV_TRACK = ("crossrange_m", "east_m", "north_m", "latitude_deg", "longitude_deg", "heading_deg",
              "air_speed_m_s", "wind_east_m_s", "wind_north_m_s")
+#: The column ``--columns all`` adds for recovery (issue 11): the deployed devices' drag area.
+CSV_RECOVERY = ("recovery_drag_area_m2",)
 #: The column sets of ``fly --columns``.
-CSV_SETS: dict[str, tuple[str, ...]] = {"standard": CSV_COLUMNS, "all": CSV_COLUMNS + CSV_TRACK}
+CSV_SETS: dict[str, tuple[str, ...]] = {"standard": CSV_COLUMNS, "all": CSV_COLUMNS + CSV_TRACK + CSV_RECOVERY}
 
 
 def _unit(kind: str, name: str) -> tuple[str, float]:
@@ -176,7 +178,7 @@ def flight_csv(flight: Flight, columns: str = "standard") -> str:
     if columns == "all":
         data += [flight.crossrange, flight.east, flight.north, np.degrees(flight.latitude),
                  np.degrees(flight.longitude), np.degrees(flight.heading), flight.air_speed,
-                 flight.wind_east, flight.wind_north]
+                 flight.wind_east, flight.wind_north, flight.recovery_drag_area()]
     fmt = ["%.10g"] * len(names)
     fmt[names.index("stage")] = "%d"
     buf = io.StringIO()

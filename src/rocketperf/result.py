@@ -314,6 +314,22 @@ class Flight:
             ev = d["events"] = tuple([event_of(r, self.frame) for r in self.event_rows])
         return ev
 
+    def recovery_drag_area(self) -> np.ndarray:
+        """[m^2] the main body's deployed recovery devices' drag area ``C_D S`` at each point of
+        the series: each grows linearly in time from its deployment to its full area when open
+        and stays (docs/model.md, recovery); 0 before any deploys."""
+        area = np.zeros(len(self.time))
+        for d in self.recovery:
+            if not d.deployed:
+                continue
+            span = d.open_time - d.deploy_time
+            if span > 0.0:
+                grown = np.clip((self.time - d.deploy_time) / span, 0.0, 1.0)
+            else:
+                grown = (self.time >= d.deploy_time).astype(np.float64)
+            area += d.drag_area * grown
+        return area
+
     def find(self, kind: str, stage: int | None = None) -> list[Event]:
         """Events of ``kind`` (and ``stage`` when given), in time order."""
         if "events" in self.__dict__["_derived"]:

@@ -12,7 +12,7 @@ from support.cli import cli
 from support.vehicles import BASE, write_vehicle
 
 from rocketperf.io.config import load_vehicle
-from rocketperf.report import CSV_COLUMNS, CSV_TRACK
+from rocketperf.report import CSV_COLUMNS, CSV_RECOVERY, CSV_TRACK
 from rocketperf.studies.montecarlo import RESULTS, Base, parse_dispersions, run_montecarlo
 
 
@@ -47,7 +47,7 @@ def test_all_columns(tmp_path):
     run = cli("fly", str(write_vehicle(tmp_path, text)), "--csv", str(out), "--columns", "all")
     assert run.returncode == 0, run.stderr
     rows = _rows(out)
-    assert rows[0] == list(CSV_COLUMNS) + list(CSV_TRACK)
+    assert rows[0] == list(CSV_COLUMNS) + list(CSV_TRACK) + list(CSV_RECOVERY)
     first = dict(zip(rows[0], map(float, rows[1]), strict=True))
     assert first["latitude_deg"] == pytest.approx(32.99) and first["longitude_deg"] == pytest.approx(-106.97)
     assert first["east_m"] == 0.0 and first["north_m"] == 0.0 and first["crossrange_m"] == 0.0

@@ -279,3 +279,19 @@ def test_burnout_delay_and_separation_triggers():
     (s,) = f.spent
     (b,) = s.recovery
     assert b.deploy_time == pytest.approx(tb1, rel=1e-12) and s.separation_time == pytest.approx(tb1, rel=1e-12)
+
+
+def test_the_deployed_drag_area_is_the_drag_the_flight_feels():
+    """``Flight.recovery_drag_area`` (the CSV's ``recovery_drag_area_m2``) against the core's own
+    drag: D = q (A C_D + C_D S of the devices) at every point, through the lag and both inflations."""
+    drogue = RecoveryDevice(name="drogue", cd=1.2, area=0.8, trigger="apogee", lag=2.0, inflation_time=0.8)
+    main = RecoveryDevice(name="main", cd=2.0, area=12.0, trigger="altitude", altitude=500.0, inflation_time=3.0)
+    body = _coaster(drogue, main, cd=0.4)
+    f = _drop(body, v0=150.0, h0=1500.0)
+    area = f.recovery_drag_area()
+    q = f.dynamic_pressure
+    seen = q > 1.0
+    own = body.stages[0].area * 0.4
+    np.testing.assert_allclose(area[seen], f.drag[seen] / q[seen] - own, rtol=1e-9, atol=1e-9)
+    assert area[0] == 0.0 and area[-1] == pytest.approx(drogue.drag_area + main.drag_area, rel=1e-12)
+    assert np.any((area > 0.0) & (area < drogue.drag_area))  # inside an inflation
