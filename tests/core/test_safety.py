@@ -16,6 +16,7 @@ from rocketperf import ConstantCD, FlightError, Launch, Planet, Settings, Site, 
 from rocketperf import simulation as sim
 from rocketperf.io.config import load_vehicle
 from rocketperf.models.propulsion import ThrustToWeight
+from rocketperf.models.wind import Wind
 
 
 def test_a_turn_crossed_twice_in_one_step_is_found():
@@ -95,3 +96,19 @@ def test_ctrl_c_stops_a_long_compiled_flight():
     assert proc.returncode == 130 and out == "" and "Traceback" not in err
     assert err.strip().splitlines()[-1] == "rocketperf: interrupted"
     assert time.perf_counter() - t0 < 3.0  # a check every 1000 steps: milliseconds; 3 s for a loaded machine
+
+
+def test_wind_without_a_rail_or_turn_altitude_is_refused():
+    """A vertical launch with no rail and no turn altitude starts its gravity turn at zero speed:
+    in wind the air-relative velocity is the wind's, sideways, and the thrust would point along it
+    (the two-stage preset in a 5 m/s wind hit the ground 0.005 s after liftoff). It is refused with
+    its fix, as a tipped launch is; with a rail the same wind flies."""
+    v = Vehicle(name="v", stages=(stage(cd=0.3),))
+    windy = Site(wind=Wind.constant(5.0, 270.0))
+    with pytest.raises(sim.PreflightError, match="rail_length or a turn_altitude") as err:
+        simulate(v, windy, Launch(elevation=90.0), Planet(), Settings())
+    assert err.value.kind == sim.TIPS_OVER
+    f = simulate(v, windy, Launch(elevation=90.0, rail_length=3.0), Planet(), Settings())
+    assert f.apogee.altitude > 1000.0 and f.events[-1].kind == "impact"
+    calm = simulate(v, Site(), Launch(elevation=90.0), Planet(), Settings())  # no wind: the thesis's vertical flight
+    assert calm.events[-1].kind == "impact"
