@@ -304,7 +304,16 @@ _MC_LABELS = {"apogee": "apogee [m]", "apogee_time": "time of apogee [s]", "max_
               "max_mach": "max Mach", "max_dynamic_pressure": "max dyn. pressure [Pa]",
               "impact_downrange": "impact downrange [m]", "perigee_altitude": "orbit perigee [m]",
               "impact_crossrange": "impact crossrange [m]", "impact_east": "impact east [m]",
-              "impact_north": "impact north [m]"}
+              "impact_north": "impact north [m]", "landing_latitude": "landing latitude [deg]",
+              "landing_longitude": "landing longitude [deg]", "descent_rate": "descent rate [m/s]"}
+
+
+def _mc_label(name: str) -> str:
+    """The row label of a Monte Carlo result; a spent stage's landing point gets its unit."""
+    if name in _MC_LABELS:
+        return _MC_LABELS[name]
+    stage, _, rest = name.partition("_landing_")
+    return f"{stage} landing {rest} [m]" if rest in ("east", "north") else name
 
 
 def montecarlo_table(mc: MonteCarlo, percentiles: tuple[int, ...]) -> str:
@@ -314,7 +323,7 @@ def montecarlo_table(mc: MonteCarlo, percentiles: tuple[int, ...]) -> str:
     lines = [f"{'':<24}" + "".join(f"{c:>12}" for c in columns)]
     for name, s in stats.items():
         if s is not None:
-            lines.append(f"{_MC_LABELS.get(name, name):<24}" + "".join(f" {s[c]:>11.6g}" for c in columns))
+            lines.append(f"{_mc_label(name):<24}" + "".join(f" {s[c]:>11.6g}" for c in columns))
     return "\n".join(lines)
 
 

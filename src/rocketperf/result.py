@@ -351,12 +351,13 @@ class Flight:
 
     def overview(self) -> dict[str, float | None]:
         """What a hobby flyer looks for (OpenRocket's simulation table): the speed off the rail
-        [m/s], the optimum ejection delay (from the last burnout before the apogee to the apogee
+        [m/s] (None without a rail), the optimum ejection delay (from the last burnout before the apogee to the apogee
         [s]), the largest acceleration in g (standard g0), the ground-hit speed [m/s] and the
         flight time [s] (to the landing)."""
         rail, ap, imp = self.find("rail_exit"), self.apogee, self.impact
         burnouts = [e.time for e in self.find("burnout") if ap is not None and e.time <= ap.time]
-        return {"rail_exit_speed": rail[0].speed if rail else None,
+        on_rail = bool(rail) and rail[0].altitude > 0.0  # a rail of length 0 is left at liftoff, at rest
+        return {"rail_exit_speed": rail[0].speed if on_rail else None,
                 "optimum_ejection_delay": ap.time - max(burnouts) if ap is not None and burnouts else None,
                 "max_acceleration_g": abs(self.max_acceleration.value) / G0_STANDARD,
                 "ground_hit_speed": None if imp is None else imp.speed,

@@ -190,3 +190,11 @@ def test_montecarlo_plots_the_landing_points(tmp_path: Path):
     ellipses = json.loads(run.stdout)["landing_ellipses"]["main"]
     assert [e["probability"] for e in ellipses] == [0.5, 0.9, 0.95, 0.99]
     assert ellipses[0]["semi_major"] < ellipses[1]["semi_major"] < ellipses[2]["semi_major"] < ellipses[3]["semi_major"]
+
+
+def test_no_rail_has_no_rail_exit_speed():
+    """two-stage launches with rail_length = 0: it leaves the 'rail' at liftoff, at rest, so
+    there is no speed off the rail to report (null), and the readable summary leaves the line out."""
+    out = json.loads(cli("fly", "two-stage", "--json").stdout)
+    assert out["overview"]["rail_exit_speed"] is None
+    assert "rail exit speed" not in cli("fly", "two-stage").stdout
