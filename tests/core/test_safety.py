@@ -1,12 +1,8 @@
 """No silent nonsense from the core (issue 16): held apogees, divergence, braking burns after a
-vertical apogee, Ctrl-C in a long compiled flight, memory flat in run length."""
+vertical apogee, memory flat in run length (Ctrl-C in a long compiled flight: tests/cli/test_interrupt.py)."""
 from __future__ import annotations
 
 import math
-import signal
-import subprocess
-import sys
-import time
 
 import numpy as np
 import pytest
@@ -82,20 +78,6 @@ def test_the_record_stays_bounded():
     assert np.all(np.diff(short.time) > 0) and short.time[0] == 0.0
     assert [(e.kind, e.time, e.altitude) for e in short.events] == \
         [(e.kind, e.time, e.altitude) for e in whole.events]
-
-
-def test_ctrl_c_stops_a_long_compiled_flight():
-    """20 million fixed steps (tens of seconds): SIGINT ends it within a second or so."""
-    proc = subprocess.Popen([sys.executable, "-m", "rocketperf", "fly", "small-launcher", "--method", "rk4",
-                             "--step", "1e-4", "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
-    time.sleep(10.0)  # start-up, then well inside the flight
-    proc.send_signal(signal.SIGINT)
-    t0 = time.perf_counter()
-    out, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130 and out == "" and "Traceback" not in err
-    assert err.strip().splitlines()[-1] == "rocketperf: interrupted"
-    assert time.perf_counter() - t0 < 3.0  # a check every 1000 steps: milliseconds; 3 s for a loaded machine
 
 
 def test_wind_without_a_rail_or_turn_altitude_is_refused():
