@@ -1,7 +1,7 @@
 """rocketperf: flight performance of single- and multi-stage rockets.
 
 A point-mass model in three dimensions over a spherical, rotating planet, with wind, whose
-planar case is the 2-D gravity-turn model of Chang (2020, with ERRATA), integrated with a
+planar case is the 2-D gravity-turn model of Chang (2020, with the corrections in docs/thesis-corrections.md), integrated with a
 choice of Runge-Kutta methods, up to and including orbit.
 
 >>> from rocketperf import simulate                    # doctest: +SKIP

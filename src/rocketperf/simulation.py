@@ -97,7 +97,7 @@ def _orbit(env: Any, sma: float, ecc: float, energy: float, rp: float, ra: float
 
 
 def _drag_warnings(vehicle: Vehicle, max_mach: float) -> list[str]:
-    """One warning a stage whose drag table the flight left (ERRATA drag.m: the end CD is held).
+    """One warning a stage whose drag table the flight left (thesis correction 2.7, docs/thesis-corrections.md: the end CD is held).
 
     The fastest flight's Mach is compared with every table (a stage that burnt out slower is
     named too: a conservative warning); a table whose first row is above Mach 0 is left at

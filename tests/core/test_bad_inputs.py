@@ -69,7 +69,7 @@ def test_names_and_choices():
 
 
 def test_leaving_the_drag_table_is_reported():
-    """ERRATA drag.m: beyond the table the end CD is held, with a warning."""
+    """Thesis correction 2.7: beyond the table the end CD is held, with a warning."""
     table = DragProfile(mach=np.array([0.1, 0.5]), cd=np.array([0.4, 0.3]))
     st = Stage(isp=197.0, area=0.0189, structure_mass=24.0, propellant_mass=10.6,
                propulsion=stage().propulsion, aero=table)

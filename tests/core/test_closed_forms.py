@@ -1,4 +1,4 @@
-"""Issue 2 tests 1-3: the flight against closed forms (ERRATA Eq. 5.3; the rocket equation)."""
+"""Issue 2 tests 1-3: the flight against closed forms (thesis correction 1.7; the rocket equation)."""
 from __future__ import annotations
 
 import math
@@ -10,7 +10,7 @@ from support import G0, fly_vertical, stage, vertical_closed_form
 from rocketperf import DragProfile, Launch, Planet, Settings, Site, Stage, ThrustCurve, Vehicle, simulate
 from rocketperf.integrate.tableaux import METHODS
 
-M0, MF = 34.6, 24.0  # ERRATA Preset 3 stage: 24 kg structure + 10.6 kg propellant
+M0, MF = 34.6, 24.0  # thesis correction 3.3, Preset 3 stage: 24 kg structure + 10.6 kg propellant
 REF = vertical_closed_form(4690.0, 197.0, M0, MF, G0)
 
 

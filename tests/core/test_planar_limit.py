@@ -1,7 +1,7 @@
 """Issue 10 test 1: with no rotation and no wind, the 3-D core is the thesis's 2-D model.
 
 The reference is an independent integration, written here, of the thesis's Eqs. 3.1-3.4 and 3.7
-(with the ERRATA; docs/model.md) in the state ``[m, v, gamma, h, x]``: SciPy's ``solve_ivp``
+(with the thesis corrections, docs/thesis-corrections.md; docs/model.md) in the state ``[m, v, gamma, h, x]``: SciPy's ``solve_ivp``
 (DOP853, rtol = atol = 1e-12), phase by phase - the pad until the thrust along the rail exceeds
 the weight, the rail and the held climb to the turn, the gravity turn, each stage's burn,
 separation, the coast to the next ignition, apogee and impact - with the thrust curve read by

@@ -1,7 +1,7 @@
 """Issue 11 test 4: every spent stage is flown to the ground.
 
 A vertical, drag-free two-stage flight in uniform gravity: stage 1 separates at its burnout at
-the closed-form state of ERRATA Eq. 5.3 (corrected; ``support.vertical_closed_form``) and then
+the closed-form state of thesis correction 1.7 (``support.vertical_closed_form``) and then
 falls ballistically, h(t) = h_bo + v_bo t - g t^2 / 2: its apogee is h_bo + v_bo^2 / (2 g) at
 t_bo + v_bo / g and it lands at t_bo + (v_bo + sqrt(v_bo^2 + 2 g h_bo)) / g at
 sqrt(v_bo^2 + 2 g h_bo).  With a canopy opened at its apogee it comes down from rest there at

@@ -50,7 +50,7 @@ STEPS = {"euler": 0.02, "midpoint": 0.1, "kutta3": 0.2, "rk4": 0.2, "ralston4": 
 @pytest.mark.parametrize("name", list(STEPS))
 def test_observed_order(name):
     """Observed order log2(|y(h) - y(h/2)| / |y(h/2) - y(h/4)|) within 0.2 of the nominal order
-    (1, 2, 3, 4, 4, 5; ERRATA Sec. 5).  A drag-free vertical burn would not do: there v' depends
+    (1, 2, 3, 4, 4, 5; thesis correction 1.2).  A drag-free vertical burn would not do: there v' depends
     on t alone, and Kutta's method becomes Simpson's rule, of order 4."""
     h = STEPS[name]
     y = [_final(name, h / 2 ** i) for i in range(4)]

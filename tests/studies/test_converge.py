@@ -1,6 +1,6 @@
 """Issue 4, `converge`: observed order of convergence of every fixed-step method.
 
-The nominal orders are the methods' published ones (ERRATA: Euler 1, midpoint 2, Kutta 3,
+The nominal orders are the methods' published ones (thesis correction 1.2: Euler 1, midpoint 2, Kutta 3,
 RK4 and Ralston 4, Butcher 5).  The smooth vehicle has constant thrust, a constant CD and
 the exponential atmosphere (no layer, no drag table), flies vertically and burns out inside
 the run (burnout is stepped onto).

@@ -1,4 +1,4 @@
-"""Issue 4, `handcalc`: the closed forms (ERRATA Eq. 5.3) against hand-worked numbers.
+"""Issue 4, `handcalc`: the closed forms (thesis correction 1.7, docs/thesis-corrections.md) against hand-worked numbers.
 
 Every expected number below is worked by hand from the closed forms in
 ``rocketperf.studies.handcalc`` (module docstring) with g0 = 9.80665 m/s^2 (CGPM 1901); the
@@ -32,11 +32,11 @@ from rocketperf.cli import handcalc as handcalc_command
 from rocketperf.studies import Burn, hand_calculation, n_stage_estimate
 
 G0 = 9.80665  # [m/s^2] standard gravity
-AREA = math.pi * 0.155194 ** 2 / 4  # ERRATA Preset 3 diameter 0.155194 m -> 0.0189164543 m^2
+AREA = math.pi * 0.155194 ** 2 / 4  # thesis correction 3.3: diameter 0.155194 m -> 0.0189164543 m^2
 
 
 def errata_stage(cd: float = 0.3, propulsion=None) -> Stage:
-    """ERRATA Preset 3 stage: Isp 197 s, 24 kg structure, 10.6 kg propellant, 4690 N, CD 0.3."""
+    """Thesis correction 3.3, Preset 3 stage: Isp 197 s, 24 kg structure, 10.6 kg propellant, 4690 N, CD 0.3."""
     return Stage(isp=197.0, area=AREA, structure_mass=24.0, propellant_mass=10.6,
                  propulsion=propulsion or ConstantThrust(thrust=4690.0), aero=ConstantCD(cd=cd))
 

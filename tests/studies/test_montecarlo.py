@@ -25,11 +25,11 @@ from rocketperf.studies.montecarlo import (
 )
 
 G0 = 9.80665
-T, ISP, STRUCT, PROP = 4690.0, 197.0, 24.0, 10.6  # ERRATA Preset 3 stage
+T, ISP, STRUCT, PROP = 4690.0, 197.0, 24.0, 10.6  # thesis correction 3.3: Preset 3 stage
 
 
 def _apex(prop: np.ndarray) -> np.ndarray:
-    """ERRATA Eq. 5.3 (corrected): apex of a vertical, drag-free, constant-thrust burn in uniform g."""
+    """Thesis correction 1.7 (Eq. 5.3): apex of a vertical, drag-free, constant-thrust burn in uniform g."""
     c = ISP * G0
     mdot = T / c
     m0, mf = STRUCT + prop, STRUCT

@@ -16,14 +16,14 @@ G0 = 9.80665  # standard gravity [m/s^2], CGPM 1901
 
 def stage(thrust: float = 4690.0, isp: float = 197.0, structure: float = 24.0,
           propellant: float = 10.6, payload: float = 0.0, cd: float = 0.0, delay: float = 0.0) -> Stage:
-    """A constant-thrust stage (defaults: ERRATA's Preset 3 stage)."""
+    """A constant-thrust stage (defaults: thesis correction 3.3's Preset 3 stage)."""
     return Stage(isp=isp, area=math.pi * 0.155194 ** 2 / 4, structure_mass=structure,
                  propellant_mass=propellant, payload_mass=payload, propulsion=ConstantThrust(thrust=thrust),
                  aero=ConstantCD(cd=cd), ignition_delay=delay)
 
 
 def vertical_closed_form(T: float, isp: float, m0: float, mf: float, g: float) -> dict[str, float]:
-    """ERRATA Eq. 5.3 (corrected): vertical, drag-free, constant thrust, constant g."""
+    """Thesis correction 1.7 (Eq. 5.3): vertical, drag-free, constant thrust, constant g."""
     c = isp * G0
     mdot = T / c
     tb = (m0 - mf) / mdot

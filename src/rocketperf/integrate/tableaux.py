@@ -79,7 +79,7 @@ EULER = Tableau(name="euler", title="Forward Euler", A=_t([[]]), b=np.array([1.0
 MIDPOINT = Tableau(name="midpoint", title="Explicit midpoint", A=_t([[], [0.5]]),
                    b=np.array([0.0, 1.0]), c=np.array([0.0, 0.5]), order=2)
 
-# Kutta's third-order method (thesis Eqs. 2.11-2.14, with the step restored per ERRATA).
+# Kutta's third-order method (thesis Eqs. 2.11-2.14, with the step restored: thesis correction 1.1, docs/thesis-corrections.md).
 KUTTA3 = Tableau(name="kutta3", title="Kutta 3-stage (thesis)", A=_t([[], [0.5], [-1.0, 2.0]]),
                  b=np.array([1 / 6, 2 / 3, 1 / 6]), c=np.array([0.0, 0.5, 1.0]), order=3)
 

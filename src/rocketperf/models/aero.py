@@ -66,7 +66,7 @@ Aero = DragProfile | ConstantCD
 @jit_inline
 def table_cd(mach: float, data: np.ndarray, x0: int, y0: int, n: int, step: float) -> float:
     """CD at ``mach`` from a table of ``n`` rows in ``data`` (Mach at ``x0``, CD at ``y0``):
-    linear between rows, ends held (ERRATA drag.m).
+    linear between rows, ends held (thesis corrections 2.6-2.7).
 
     ``step`` > 0 says the rows are evenly spaced by ``step`` in Mach (found by
     :func:`uniform_step`): the row is then found by division, not by search.

@@ -20,7 +20,7 @@ from rocketperf.models.us1976 import us1976
 ATMOSPHERES: dict[str, int] = {"thesis": 0, "us1976": 1, "exponential": 2}
 
 #: Thesis layer bases [m geopotential] above the first (thesis Sec. 3.3.1) and
-#: the lapse rate [K/m] of each layer (ERRATA Eq. 3.9: K/m).
+#: the lapse rate [K/m] of each layer (thesis correction 1.5, docs/thesis-corrections.md).
 _BASES = (11_000.0, 25_000.0, 47_000.0, 53_000.0, 79_000.0, 90_000.0)
 _LAPSES = (0.0, 3.0e-3, 0.0, -4.5e-3, 0.0, 4.0e-3)
 #: Top of the thesis model [m geopotential]: nothing above 105 km.
@@ -34,7 +34,7 @@ def geopotential(z: float, radius: float) -> float:
 
 @jit_inline
 def _layer_state(T1: float, rho1: float, a: float, dH: float, g0: float) -> tuple[float, float]:
-    """Temperature and density ``dH`` [m] above a layer base (ERRATA Eq. 3.11)."""
+    """Temperature and density ``dH`` [m] above a layer base (thesis correction 1.6)."""
     if a == 0.0:
         return T1, rho1 * math.exp(-g0 * dH / (R_AIR * T1))
     T = T1 + a * dH

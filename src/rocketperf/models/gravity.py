@@ -25,7 +25,7 @@ def gravity(z: float, kind: int, radius: float, g0: float) -> float:
     radius : float  [m] planet radius
     g0 : float  [m/s^2] gravity at sea level
 
-    ERRATA (Eq. 3.8): ``g = g0 (R / (R + z))^2``.
+    Thesis correction 1.4 (Eq. 3.8, docs/thesis-corrections.md): ``g = g0 (R / (R + z))^2``.
     """
     if kind == INVERSE_SQUARE or kind == J2:
         s = radius / (radius + z)

@@ -101,7 +101,7 @@ class Launch:
 
 @dataclass(frozen=True, kw_only=True)
 class Planet:
-    """A spherical planet (default: the thesis's Earth, ERRATA: one set of constants).
+    """A spherical planet (default: the thesis's Earth, thesis correction 2.12: one set of constants).
 
     Attributes
     ----------

@@ -196,7 +196,7 @@ class StageDrag(NamedTuple):
     mach_step: float = 0.0  # the rows' Mach spacing when even (the core's O(1) lookup), else 0
 
     def at(self, mach: float, burning: bool) -> float:
-        """CD at ``mach``: a table is read linearly between rows, its ends held (ERRATA drag.m)."""
+        """CD at ``mach``: a table is read linearly between rows, its ends held (thesis correction 2.6-2.7)."""
         cd = self.cd_on if burning else self.cd_off
         if self.mach is None:
             return float(cd)

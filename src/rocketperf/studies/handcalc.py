@@ -1,4 +1,4 @@
-"""Hand calculations (thesis Sec. 5.1, ERRATA Eq. 5.3): closed-form burnout and apogee estimates.
+"""Hand calculations (thesis Sec. 5.1, thesis correction 1.7): closed-form burnout and apogee estimates.
 
 The model behind the closed forms, for each stage ``k`` in turn (bottom first):
 
@@ -18,7 +18,7 @@ a reduced exhaust speed ``c' = c - D/mdot = c (1 - D/F)``, and
     v_bo = v_0 + c' ln(m0/mf) - g t_b
     h_bo = h_0 + v_0 t_b + (c'/mdot) (mf ln(mf/m0) + m0 - mf) - g t_b^2 / 2
 
-(ERRATA Eq. 5.3 with ``c'`` for ``c``; with ``D = 0`` these are ERRATA's formulas).
+(thesis correction 1.7, docs/thesis-corrections.md, with ``c'`` for ``c``; with ``D = 0`` these are that correction's formulas).
 The drag loss over a burn is ``(D/mdot) ln(m0/mf) = D t_b / m_lm`` with the logarithmic
 mean mass ``m_lm = (m0 - mf)/ln(m0/mf)``: the exact integral of ``D/m``.  The thesis
 instead freezes ``D/m`` at the burnout mass ``mf``, which overstates the drag loss by
