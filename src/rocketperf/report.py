@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from rocketperf.io.air import site_pressure
 from rocketperf.io.config import RunConfig
 from rocketperf.io.units import UNITS
 from rocketperf.result import Flight, landing
@@ -156,6 +157,11 @@ def human_report(flight: Flight, cfg: RunConfig, units: str) -> str:
     recovery and landing of the main body and of each spent stage."""
     show = _Shown(units)
     head = f"{flight.name}  ({cfg.label}, method {flight.method})"
+    site = cfg.site
+    air = (f"site {show(site.altitude, 'length')} {show.label('length')}: p {site_pressure(site) / 1e3:.2f} kPa, "
+           f"T {site.temperature:.2f} K ({site.temperature - 273.15:.1f} degC), "
+           f"rho {site.density:.5g} kg/m^3") if site.atmosphere == "thesis" else (
+           f"site {show(site.altitude, 'length')} {show.label('length')}: atmosphere {site.atmosphere}")
     descent = _descent(flight, "body", show)
     for s in flight.spent:
         title = f"stage {s.spent_stage}"
@@ -164,7 +170,7 @@ def human_report(flight: Flight, cfg: RunConfig, units: str) -> str:
             more.append(f"{title + ' landing':<22}" + ("in orbit" if s.orbit is not None and s.orbit.in_orbit
                                                        else "still in the air at the end of the run"))
         descent += more
-    return "\n".join([head, "", *_event_table(flight, show), "", *_maxima(flight, show),
+    return "\n".join([head, air, "", *_event_table(flight, show), "", *_maxima(flight, show),
                       *(["", *descent] if descent else [])])
 
 

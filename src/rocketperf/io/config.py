@@ -17,6 +17,7 @@ from typing import Any, TypeVar
 
 from rocketperf.constants import R_AIR
 from rocketperf.errors import InputError
+from rocketperf.io.air import standard_pressure
 from rocketperf.io.dragfiles import read_drag
 from rocketperf.io.files import printable, read_toml
 from rocketperf.io.motors import MotorData, read_motor
@@ -146,7 +147,8 @@ def _default(cls: type, name: str) -> Any:
 
 
 def _site(doc: Mapping[str, Any], src: _Source) -> Site:
-    """[site]; a ``pressure`` gives the density ``p / (R T)`` at the site temperature."""
+    """[site]; the density given, or ``p / (R T)`` at the site temperature with the ``pressure``
+    given or, with a temperature alone, the U.S. 1976 standard pressure at the site's altitude."""
     values = _values(_table(doc, "site", src), "site", src, "site")
     if "pressure" in values:
         if "density" in values:
@@ -158,6 +160,10 @@ def _site(doc: Mapping[str, Any], src: _Source) -> Site:
         plausible(src.at("site", "pressure"), pressure, "pressure")
         temperature = values.get("temperature", _default(Site, "temperature"))
         values["density"] = pressure / (R_AIR * temperature)
+    elif "temperature" in values and "density" not in values:
+        # the site's real air: the standard's pressure at the site's altitude, the given temperature
+        values["density"] = standard_pressure(values.get("altitude", _default(Site, "altitude"))) / (
+            R_AIR * values["temperature"])
     return _model(Site, src.at("site"), SECTIONS["site"], wind=_wind(doc, src), **values)
 
 
