@@ -17,7 +17,7 @@ from rocketperf.cli._common import (
     vehicle_parent,
     warn,
 )
-from rocketperf.io.air import site_air_warnings
+from rocketperf.io.plausibility import plausibility_warnings
 from rocketperf.kml import flight_kml
 from rocketperf.report import CSV_SETS, DISPLAY, flight_csv, human_report
 
@@ -41,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
     cfg = load_run(args)
     outputs = declare_outputs(args, cfg, files=["csv", "kml"], folders=["plot"])
     flight = fly_run(cfg)
-    warn([*site_air_warnings(cfg.site), *flight.warnings])
+    warn([*plausibility_warnings(cfg, flight), *flight.warnings])
     notes = []
     if args.csv is not None:
         outputs.put(args.csv, "--csv", flight_csv(flight, args.columns))

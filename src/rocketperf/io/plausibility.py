@@ -1,0 +1,91 @@
+"""Plausibility warnings: inputs that are allowed but probably not what the user meant.
+
+Each is a warning (never an error) that says what looks wrong and the likely fix. ``fly`` prints
+them with the flight's own warnings; :func:`rocketperf.simulate` does not (its results stay as
+they are for a program that builds unusual vehicles on purpose).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from rocketperf.io.air import site_air_warnings
+from rocketperf.io.config import RunConfig
+from rocketperf.models.aero import ConstantCD, DragProfile
+from rocketperf.models.propulsion import ThrustCurve
+from rocketperf.result import Flight
+
+#: Below this a site temperature [K] is almost surely a Celsius value given as a bare number.
+MIN_TEMPERATURE = 150.0
+#: Above this a drag coefficient is that of a flat plate or worse, not a rocket's.
+MAX_CD = 2.0
+#: Below this launch elevation [deg] a rocket flies mostly sideways.
+MIN_ELEVATION = 45.0
+#: Below this speed off the rail [m/s] the fins have too little air to keep it stable (the usual
+#: hobby guideline, also OpenRocket's and RocketPy's).
+MIN_RAIL_EXIT_SPEED = 15.0
+#: Below this thrust-to-weight ratio at liftoff a hobby rocket climbs too slowly to be stable.
+MIN_THRUST_TO_WEIGHT = 2.0
+#: The time [s] after liftoff over which the liftoff thrust-to-weight ratio takes the peak thrust.
+LIFTOFF_WINDOW = 0.5
+
+
+def _cds(aero: object) -> list[float]:
+    if isinstance(aero, ConstantCD):
+        return [aero.cd]
+    if isinstance(aero, DragProfile):
+        out = [float(np.max(aero.cd))]
+        if aero.cd_power_on is not None:
+            out.append(float(np.max(aero.cd_power_on)))
+        return out
+    return []
+
+
+def input_warnings(cfg: RunConfig) -> list[str]:
+    """The warnings that the inputs alone give: site air, temperature, CD, elevation, a thrust
+    curve that does not end at zero."""
+    site, launch = cfg.site, cfg.launch
+    out = site_air_warnings(site)
+    if site.temperature < MIN_TEMPERATURE:
+        out.append(f"site temperature {site.temperature:g} K is below {MIN_TEMPERATURE:g} K; a bare "
+                   f"number is in kelvin: did you mean \"{site.temperature:g} degC\"?")
+    if launch.elevation < MIN_ELEVATION:
+        out.append(f"launch elevation {launch.elevation:g} deg is below {MIN_ELEVATION:g} deg: the rocket "
+                   f"flies mostly sideways; elevation is measured from the horizontal (90 deg: vertical)")
+    for k, stage in enumerate(cfg.vehicle.stages, 1):
+        label = f"stage {k} ({stage.name})" if stage.name else f"stage {k}"
+        cds = _cds(stage.aero)
+        if cds and max(cds) > MAX_CD:
+            out.append(f"{label}: CD {max(cds):g} is above {MAX_CD:g} (a rocket's is about 0.3-0.8); "
+                       f"is a drag file's CD column scaled, or its columns swapped (Mach, CD)?")
+        prop = stage.propulsion
+        if isinstance(prop, ThrustCurve) and len(prop.thrusts) and float(prop.thrusts[-1]) != 0.0:
+            out.append(f"{label}: the thrust curve ends at {float(prop.thrusts[-1]):g} N at "
+                       f"t = {float(prop.times[-1]):g} s, not at zero: is the file cut short? "
+                       f"(the thrust drops to zero after its last point)")
+    return out
+
+
+def flight_warnings(cfg: RunConfig, flight: Flight) -> list[str]:
+    """The warnings from the flight's start: the speed off the rail and the liftoff T/W."""
+    out: list[str] = []
+    exits = flight.find("rail_exit")
+    if exits and cfg.launch.rail_length > 0.0 and exits[0].speed < MIN_RAIL_EXIT_SPEED:
+        out.append(f"the speed off the rail is {exits[0].speed:.1f} m/s, below {MIN_RAIL_EXIT_SPEED:g} m/s: "
+                   f"the fins may not keep the rocket stable; use a longer rail or a motor with more "
+                   f"initial thrust")
+    lift = flight.find("liftoff")
+    if lift:
+        t0, m0 = lift[0].time, lift[0].mass
+        window = (flight.time >= t0) & (flight.time <= t0 + LIFTOFF_WINDOW)
+        if np.any(window):
+            tw = float(np.max(flight.thrust[window])) / (m0 * cfg.planet.g0)
+            if tw < MIN_THRUST_TO_WEIGHT:
+                out.append(f"the thrust-to-weight ratio at liftoff is {tw:.2f}, below "
+                           f"{MIN_THRUST_TO_WEIGHT:g} (usual for an orbital launcher, slow off the pad "
+                           f"for a hobby rocket): check the masses and the motor")
+    return out
+
+
+def plausibility_warnings(cfg: RunConfig, flight: Flight) -> list[str]:
+    """Every plausibility warning of a run: its inputs' and its flight's start."""
+    return [*input_warnings(cfg), *flight_warnings(cfg, flight)]
