@@ -8,7 +8,7 @@ import numpy as np
 
 from rocketperf.errors import InputError
 from rocketperf.io import files
-from rocketperf.io.units import is_number, parse_number
+from rocketperf.io.units import UNITS, is_number, parse_number
 
 Row = tuple[float, float, str]  # first value, second value, where (file and line)
 
@@ -63,3 +63,64 @@ def frozen_array(values: list[float]) -> np.ndarray:
     array = np.array(values, dtype=float)
     array.setflags(write=False)
     return array
+
+
+#: A header cell: a name, then optionally its unit in brackets: 'Time (ms)', 'Thrust [lbf]', 'CD'.
+_HEADER_CELL = re.compile(r"\s*(?P<name>[^\(\[]*?)\s*(?:[\(\[]\s*(?P<unit>[^\)\]]*?)\s*[\)\]])?\s*")
+
+
+def _header_cells(text: str) -> list[str]:
+    """A header row's cells: split on commas, semicolons or tabs when it has any (names may hold
+    spaces: 'Time (s)'), else on whitespace."""
+    if re.search(r"[,;\t]", text):
+        return [c.strip().strip('"') for c in re.split(r"[,;\t]", text)]
+    return text.split()
+
+
+def named_two_column_rows(rows: list[tuple[int, str]], src: str, columns: tuple[str, str],
+                          names: tuple[tuple[str, ...], tuple[str, ...]],
+                          kinds: tuple[str | None, str | None]) -> list[Row]:
+    """Parse rows of two numbers under an optional header that names the columns.
+
+    A first row without any number is a header: each of its two cells names one column by one
+    of ``names`` (case-insensitive), in either order, with an optional unit in brackets of the
+    quantity ``kinds`` (a key of :data:`rocketperf.io.units.UNITS`; None: no unit). The values
+    come back in the order of `columns`, converted to SI. Without a header the first column is
+    ``columns[0]`` and the second ``columns[1]``, in SI. An unknown name or unit is an error that
+    lists what is understood.
+    """
+    if not rows or any(is_number(f) for f in split_fields(rows[0][1])):
+        return two_column_rows(rows, src, columns)
+    lineno, text = rows[0]
+    where = f"{src}, line {lineno}"
+    understood = "; ".join(
+        f"{col}: {', '.join(repr(n) for n in accepted)}"
+        + (f" with a unit in brackets, one of {', '.join(UNITS[kind])} (none: SI)" if kind else " (no unit)")
+        for col, accepted, kind in zip(columns, names, kinds, strict=True))
+    cells = _header_cells(text)
+    if len(cells) != 2:
+        raise InputError(f"{where}: the header has {len(cells)} columns; expected 2 ({understood})")
+    order: list[int] = []
+    scale = [1.0, 1.0]
+    for k, cell in enumerate(cells, start=1):
+        m = _HEADER_CELL.fullmatch(cell)
+        name = (m.group("name") if m else "").lower()
+        unit = m.group("unit") if m else None
+        found = [i for i, accepted in enumerate(names) if name in accepted]
+        if not found or found[0] in order:
+            raise InputError(f"{where}: header column {k} is not understood; the header names "
+                             f"the two columns, in any order: {understood}")
+        i = found[0]
+        kind = kinds[i]
+        if unit not in (None, "", "-"):
+            if kind is None or unit not in UNITS[kind]:
+                raise InputError(f"{where}: header column {k} ({columns[i]}) has a unit that is not "
+                                 f"understood; {understood}")
+            scale[i] = UNITS[kind][unit].factor
+        order.append(i)
+    table = two_column_rows(rows[1:], src, (columns[order[0]], columns[order[1]]))
+    out: list[Row] = []
+    for a, b, at in table:
+        value = {order[0]: a * scale[order[0]], order[1]: b * scale[order[1]]}
+        out.append((value[0], value[1], at))
+    return out

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from rocketperf.errors import InputError
-from rocketperf.io._text import frozen_array, read_table_lines, two_column_rows
+from rocketperf.io._text import frozen_array, named_two_column_rows, read_table_lines
 from rocketperf.io.units import parse_number
 from rocketperf.models.limits import plausible
 
@@ -87,9 +87,15 @@ def _rasaero_rows(rows: list[tuple[int, str]], src: str) -> list[_Row]:
     return table
 
 
+#: Header names (any case) of a plain drag table's Mach column and CD column.
+MACH_NAMES = ("mach", "mach number", "m", "ma")
+CD_NAMES = ("cd", "c_d", "drag coefficient", "coefficient of drag")
+
+
 def _plain_rows(rows: list[tuple[int, str]], src: str) -> list[_Row]:
     return [(mach, cd, cd, where)
-            for mach, cd, where in two_column_rows(rows, src, ("Mach", "CD"))]
+            for mach, cd, where in named_two_column_rows(rows, src, ("Mach", "CD"), (MACH_NAMES, CD_NAMES),
+                                                         (None, None))]
 
 
 def _check(table: list[_Row], src: str) -> None:

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from rocketperf.errors import InputError
-from rocketperf.io._text import Row, frozen_array, read_bytes, read_table_lines, two_column_rows
+from rocketperf.io._text import Row, frozen_array, named_two_column_rows, read_bytes, read_table_lines
 from rocketperf.io.units import parse_number
 from rocketperf.models._checks import shown
 from rocketperf.models.limits import plausible
@@ -267,11 +267,19 @@ def read_rse(path: Path | str, name: str | None = None) -> MotorData:
     return _select(motors, name, str(path), "code")
 
 
+#: Header names (any case) of a thrust CSV's time column and thrust column.
+TIME_NAMES = ("time", "t")
+THRUST_NAMES = ("thrust", "force", "f")
+
+
 def read_csv_curve(path: Path | str, name: str | None = None) -> MotorData:
     """Read a two-column thrust curve: time [s], thrust [N].
 
     Columns are separated by commas, semicolons or whitespace; ``#`` starts
-    a comment; a first row without any number is a header.  No masses.
+    a comment.  A first row without any number is a header naming the columns
+    (:data:`TIME_NAMES`, :data:`THRUST_NAMES`), in either order, each with an
+    optional unit in brackets (``Time (ms)``, ``Thrust (lbf)``); without one,
+    time [s] then thrust [N].  No masses.
 
     Parameters
     ----------
@@ -286,7 +294,8 @@ def read_csv_curve(path: Path | str, name: str | None = None) -> MotorData:
         The thrust curve; masses are None.
     """
     rows = read_table_lines(path, "#")
-    points = two_column_rows(rows, str(path), ("time", "thrust"))
+    points = named_two_column_rows(rows, str(path), ("time", "thrust"), (TIME_NAMES, THRUST_NAMES),
+                                   ("time", "force"))
     if not points:
         raise InputError(f"{path}: no data rows; expected rows 'time, thrust' "
                          "in [s] and [N]")
