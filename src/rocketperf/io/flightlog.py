@@ -1,8 +1,10 @@
 """Flight-computer logs: a time column and an altitude column, CSV or whitespace text.
 
 Tolerated: comment lines (``#``, ``%``, ``//``, ``;``) and blank lines, a header row or
-none (then column 1 is time, column 2 altitude), a header commented out just above the
-data, rows whose chosen cells are not numbers (skipped and counted), extra columns.
+none (then column 1 is time, column 2 altitude), a header commented out above the data
+(OpenRocket), rows whose chosen cells are not numbers (skipped and counted), extra columns.
+Formats recognised by their header (:data:`FORMATS`): OpenRocket's CSV export and Altus
+Metrum AltosUI's (its ``height``, above the pad, is the altitude).
 Columns are found case-insensitively by name (see :data:`TIME_NAMES`, :func:`_is_altitude`)
 or given by name or 1-based number.  Units: altitude in m or ft (``ft``/``feet`` in the
 altitude header means feet), time in s (``ms`` or ``min`` in the time header scales).
@@ -25,7 +27,7 @@ from rocketperf.models._checks import shown
 from rocketperf.models.limits import plausible
 from rocketperf.studies.compare import FlightLog
 
-__all__ = ["LOG_REFERENCES", "LOG_UNITS", "FlightLog", "read_log"]
+__all__ = ["FORMATS", "LOG_REFERENCES", "LOG_UNITS", "FlightLog", "read_log", "recognise"]
 
 #: Altitude units a log may be in [m per unit] (factors from :data:`rocketperf.io.units.UNITS`).
 LOG_UNITS: dict[str, float] = {name: UNITS["length"][name].factor for name in ("m", "ft")}
@@ -142,26 +144,50 @@ def _lines(path: Path) -> list[tuple[int, str, bool]]:
     return out
 
 
-def _layout(rows: list[tuple[int, str, bool]], where: str) -> tuple[str | None, list[str], int]:
-    """(separator, header cells, index of the first data row in ``rows``)."""
+def _layout(rows: list[tuple[int, str, bool]], where: str) -> tuple[str | None, list[str], int, bool]:
+    """(separator, header cells, index of the first data row in ``rows``, whether the header was a
+    comment line)."""
     body = [i for i, r in enumerate(rows) if not r[2]]
     if not body:
         raise InputError(f"{where}: no data rows")
     line, first = rows[body[0]][:2]
     sep = next((s for s in (",", ";", "\t") if s in first), None)
     cells = _split(first, sep, f"{where}, line {line}")
-    if not all(_number(c) is not None for c in cells):  # a header row
+    if not any(_number(c) is not None for c in cells):  # a header row (a data row may hold text: AltosUI
         if len(body) < 2:
             raise InputError(f"{where}: a header but no data rows")
         ncols = len(_split(rows[body[1]][1], sep, f"{where}, line {rows[body[1]][0]}"))
-        return sep, _split_header(first, sep, ncols, f"{where}, line {line}"), body[1]
+        return sep, _split_header(first, sep, ncols, f"{where}, line {line}"), body[1], False
     start = body[0]
-    if start > 0 and rows[start - 1][2]:  # a commented-out header just above the data
-        text = rows[start - 1][1].lstrip("#%/; ")
-        cand = _split_header(text, sep, len(cells), f"{where}, line {rows[start - 1][0]}")
-        if len(cand) == len(cells) and not any(_number(c) is not None for c in cand):
-            return sep, cand, start
-    return sep, [], start
+    k = start - 1
+    while k >= 0 and rows[k][2]:  # a commented-out header above the data, maybe with comments between
+        text = rows[k][1].lstrip("#%/; ")  # (OpenRocket: '# Event LAUNCH occurred at t=0 seconds')
+        cand = _split_header(text, sep, len(cells), f"{where}, line {rows[k][0]}")
+        named = k == start - 1 or (any(_is_time(c) for c in cand) and any(_is_altitude(c) for c in cand))
+        if len(cand) == len(cells) and not any(_number(c) is not None for c in cand) and named:
+            return sep, cand, start, True
+        k -= 1
+    return sep, [], start, False
+
+
+#: The formats :func:`recognise` names, with what identifies each and where its altitude is.
+FORMATS = {
+    "altosui": "Altus Metrum AltosUI CSV export (version, serial, flight, ... time, ... height: "
+               "'height' is above the pad, in m)",
+    "openrocket": "OpenRocket CSV export (a commented header '# Time (s),Altitude (m or ft),...')",
+    "generic": "a time column and an altitude column found by their names (or columns 1 and 2)",
+}
+
+
+def recognise(header: list[str], commented: bool) -> str:
+    """The key in :data:`FORMATS` of a log with this header."""
+    names = [h.strip().lower() for h in header]
+    if {"version", "serial", "flight", "time", "height"} <= set(names):
+        return "altosui"
+    if (commented and names and re.fullmatch(r"time \((s|ms|min)\)", names[0])
+            and any(re.fullmatch(r"altitude \((m|ft)\)", n) for n in names)):
+        return "openrocket"
+    return "generic"
 
 
 def read_log(path: str | Path, time_column: str | None = None,
@@ -190,7 +216,10 @@ def read_log(path: str | Path, time_column: str | None = None,
     if reference not in LOG_REFERENCES:
         raise InputError(f"log reference: got {reference!r}; choose one of {', '.join(LOG_REFERENCES)}")
     rows = _lines(p)
-    sep, header, start = _layout(rows, where)
+    sep, header, start, commented = _layout(rows, where)
+    fmt = recognise(header, commented)
+    if fmt == "altosui" and altitude_column is None:
+        altitude_column = next(h for h in header if h.strip().lower() == "height")  # AGL, not 'altitude' (MSL)
     it = _pick(time_column, header, _is_time, 0, "time", where)
     ia = _pick(altitude_column, header, _is_altitude, 1, "altitude", where)
     t_name = header[it] if it < len(header) else f"column {it + 1}"
@@ -214,4 +243,5 @@ def read_log(path: str | Path, time_column: str | None = None,
         raise InputError(f"{where}: no row has numbers in both the time column ({it + 1}) and the "
                          f"altitude column ({ia + 1})")
     return FlightLog(time=np.array(times), altitude=np.array(alts), name=where, time_column=t_name,
-                     altitude_column=a_name, units=unit, reference=reference, skipped=skipped)
+                     altitude_column=a_name, units=unit, reference=reference, skipped=skipped,
+                     format=FORMATS[fmt].split(" (")[0] if fmt != "generic" else "generic")

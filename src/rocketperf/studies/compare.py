@@ -56,6 +56,7 @@ class FlightLog:
     units : str  the altitude unit of the file ("m" or "ft")
     reference : str  "pad" or "sea-level", as the file was read
     skipped : int  rows skipped because a chosen cell was not a finite number
+    format : str  the format recognised by its header ("generic": columns found by their names)
     """
 
     time: np.ndarray
@@ -66,6 +67,7 @@ class FlightLog:
     units: str = "m"
     reference: str = "pad"
     skipped: int = 0
+    format: str = "generic"
 
     def __post_init__(self) -> None:
         t = np.asarray(self.time, dtype=np.float64)
@@ -278,6 +280,9 @@ def _notes(flight: Flight, log: FlightLog, lift: Liftoff, t_apex: float) -> list
                      f"interpolated (cubic Hermite), which adds an error of the order of the "
                      f"integration error; for a dense record use a fixed-step method "
                      f"(e.g. --method rk4 --step 0.01)")
+    if log.format != "generic":
+        notes.append(f"log format: {log.format}, recognised by its header (time {log.time_column!r}, "
+                     f"altitude {log.altitude_column!r}, {log.units})")
     if log.skipped:
         notes.append(f"{log.skipped} log rows without numbers were skipped")
     return notes
