@@ -1,6 +1,7 @@
 """The trajectory (arrays), its events and its summary.  No printing here."""
 from __future__ import annotations
 
+import importlib
 import math
 from dataclasses import dataclass, field
 from typing import Any
@@ -18,6 +19,8 @@ from rocketperf.models.frame import Frame
 STATE = ("mass", "speed", "flight_path_angle", "altitude", "downrange")
 #: Series computed on demand from the positions and velocities (see :class:`Flight`).
 TRACK = ("crossrange", "east", "north", "latitude", "longitude", "heading")
+#: The columns of :meth:`Flight.to_dataframe`: every series of a flight, in this order.
+FRAME_COLUMNS = ("time", *STATE, *AUX_NAMES, "stage", "radius", "inertial_speed", *TRACK)
 
 
 @dataclass(frozen=True)
@@ -280,6 +283,24 @@ class Flight:
         f.__dict__.update(fields)
         f.__dict__["_derived"] = {}
         return f
+
+    def __repr__(self) -> str:
+        """One line: the name, method, points, span and apogee (the arrays are left out)."""
+        if len(self.time) == 0:
+            return f"<Flight {self.name!r}: {self.method}, no points, status {self.status}>"
+        ap = self.apogee
+        top = f", apogee {ap.altitude:.6g} m at {ap.time:.6g} s" if ap is not None else ""
+        return (f"<Flight {self.name!r}: {self.method}, {len(self.time)} points over "
+                f"{float(self.time[-1] - self.time[0]):.6g} s{top}, status {self.status}>")
+
+    def to_dataframe(self) -> Any:
+        """The series as a ``pandas.DataFrame``, one column a series of :data:`FRAME_COLUMNS`
+        (SI, angles in radians), one row a recorded point. pandas is optional: imported here."""
+        try:
+            pd = importlib.import_module("pandas")
+        except ImportError as err:
+            raise ImportError("Flight.to_dataframe needs pandas; install it with 'pip install pandas'") from err
+        return pd.DataFrame({name: np.array(getattr(self, name)) for name in FRAME_COLUMNS})
 
     def __getattr__(self, name: str) -> np.ndarray:
         if name in STATE:
