@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from rocketperf import ConstantCD, ConstantThrust, Launch, Planet, Settings, Site, Stage, Vehicle, simulate
+from rocketperf.cli import build_parser
 from rocketperf.io.flightlog import read_log
 from rocketperf.studies import compare_log
 
@@ -77,3 +78,10 @@ def test_a_plain_log_is_generic_and_the_columns_can_be_named(tmp_path):
     assert log.format == "generic" and log.units == "ft"
     log = read_log(path, altitude_column="alt_m", units="m")
     np.testing.assert_allclose(log.altitude, [0.0, 30.48, 15.24, 0.0], rtol=1e-15)
+
+
+def test_compare_takes_units_as_well_as_log_units():
+    for flag in ("--units", "--log-units"):
+        args = build_parser().parse_args(["compare", "rrc-2018", "log.csv", flag, "ft",
+                                          "--time-column", "Time", "--altitude-column", "2"])
+        assert (args.log_units, args.time_column, args.altitude_column) == ("ft", "Time", "2")

@@ -26,7 +26,7 @@ def _arguments(parser: argparse.ArgumentParser) -> None:
     log = parser.add_argument_group("log")
     log.add_argument("--time-column", default=None, help="name or 1-based number of the time column")
     log.add_argument("--altitude-column", default=None, help="name or 1-based number of the altitude column")
-    log.add_argument("--log-units", choices=tuple(LOG_UNITS), default=None,
+    log.add_argument("--log-units", "--units", dest="log_units", choices=tuple(LOG_UNITS), default=None,
                      help="altitude unit of the log (default: ft if its header says so, else m)")
     log.add_argument("--log-reference", choices=LOG_REFERENCES, default="pad",
                      help="the log's altitude is above the pad (default) or above sea level")
