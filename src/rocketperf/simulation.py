@@ -135,7 +135,7 @@ def preflight(vehicle: Vehicle, site: Site, launch: Launch, planet: Planet, sett
                              f"turn_altitude > 0 (or elevation = 90)", TIPS_OVER)
     wind = site.wind
     if (start is None and launch.attitude == "turn" and launch.rail_length == 0 and launch.turn_altitude == 0
-            and wind is not None and bool(np.any(np.hypot(wind.east, wind.north) > 0.0))):
+            and wind is not None and wind.max_speed > 0.0):
         raise PreflightError("launch: with wind and neither a rail nor a turn altitude, the gravity turn would "
                              "start at zero speed along the air-relative velocity (the wind's, sideways) and tip "
                              "the vehicle over at once; give a rail_length or a turn_altitude > 0", TIPS_OVER)

@@ -29,7 +29,14 @@ from rocketperf.models.site import Launch, Planet, Site
 from rocketperf.models.vehicle import Vehicle
 from rocketperf.models.wind import Wind, speed_direction
 from rocketperf.settings import Settings
-from rocketperf.simulation import FlightError, PreflightError, flight_of, preflight
+from rocketperf.simulation import (
+    STEP_LIMIT_KIND,
+    STEP_UNDERFLOW_KIND,
+    FlightError,
+    PreflightError,
+    flight_of,
+    preflight,
+)
 from rocketperf.studies import SEED_LIMIT
 from rocketperf.studies.landing import ELLIPSE_PROBABILITIES, Ellipse, landing_ellipse, landing_radii
 
@@ -57,8 +64,8 @@ CHUNK = 100
 #: Kinds of failed flight besides those of the checks of every run (simulation.TIPS_OVER,
 #: simulation.DOES_NOT_LIFT_OFF): a sampled input that a model refuses, and the run's own ends.
 BAD_INPUT = "sampled input out of range"
-STEP_LIMIT_REACHED = "step limit reached"
-STEP_UNDERFLOW = "step size underflow"
+STEP_LIMIT_REACHED = STEP_LIMIT_KIND  # the run's own kinds (rocketperf.simulation)
+STEP_UNDERFLOW = STEP_UNDERFLOW_KIND
 #: Example messages kept for each kind of failure (:meth:`MonteCarlo.failure_examples`).
 EXAMPLES = 3
 
